@@ -1,0 +1,5 @@
+add_subdirectory(model)
+add_subdirectory(geo)
+add_subdirectory(geometry)
+add_subdirectory(io)
+add_subdirectory(validation)

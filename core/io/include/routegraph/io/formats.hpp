@@ -1,0 +1,64 @@
+#pragma once
+// Reading and writing route graphs. Every reader throws routegraph::InputError with the file
+// name and the line (XML, JSON) or element/feature id and what is wrong; readers never
+// return a half-read graph. Writers produce the whole text in memory; write_graph() stores it
+// atomically (temporary file in the target directory, then rename), so an existing file is
+// either replaced whole or left untouched.
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "routegraph/model/graph.hpp"
+
+namespace routegraph::io {
+
+enum class Format { native, geojson, svg, dot };
+
+/// Format from a file name: .rgx / .xml -> native, .geojson / .json -> geojson, .svg, .dot / .gv.
+/// Throws ContractError naming the path for any other extension.
+Format format_from_path(const std::filesystem::path& path);
+
+// --- native XML (docs/format.md). Version 1. -------------------------------------------------
+/// Parses native XML text; `source` names it in errors.
+model::Graph parse_native(std::string_view text, const std::string& source);
+/// Serialises deterministically: write(read(write(g))) == write(g), byte for byte. Numbers are
+/// written with the shortest representation that reads back to the same double.
+std::string write_native(const model::Graph& graph);
+
+// --- graph GeoJSON (RFC 7946, WGS84 lon/lat) ---------------------------------------------------
+/// Parses graph GeoJSON; converts lon/lat to the local ENU frame of the top-level "origin"
+/// member, or of the first node when it is absent (the graph then records that origin).
+model::Graph parse_geojson(std::string_view text, const std::string& source);
+/// Throws ContractError if the graph has no origin (GeoJSON needs geo-referencing).
+std::string write_geojson(const model::Graph& graph);
+
+// --- pictures ----------------------------------------------------------------------------------
+struct SvgOptions {
+  double pixels_per_metre = 0.0;  ///< 0: chosen so that the longer side is about 1200 px
+  double margin_m = 5.0;          ///< empty border around the graph, metres
+  bool node_labels = true;        ///< draw node ids (names, if set, in a tooltip)
+  bool junction_angles = false;   ///< write each junction's turn angle near its node
+  double default_width_m = 1.0;   ///< drawing width for corridors without a width
+};
+/// SVG picture to scale: corridors as strokes of their width, one-way ones with an arrow, nodes
+/// as dots. y is flipped so that north is up.
+std::string write_svg(const model::Graph& graph, const SvgOptions& options = {});
+/// GraphViz DOT: a digraph with one edge per directed corridor, labelled with its length, and
+/// node positions as pos="x,y!" attributes (points = metres) for neato -n.
+std::string write_dot(const model::Graph& graph);
+
+// --- files -----------------------------------------------------------------------------------
+/// Reads a whole file. Throws InputError if it cannot be opened or read.
+std::string read_file(const std::filesystem::path& path);
+/// Writes `content` to a temporary file beside `path`, flushes it and renames it over `path`.
+/// On any failure the temporary file is removed, `path` is untouched, and Error is thrown.
+void write_file_atomic(const std::filesystem::path& path, std::string_view content);
+
+/// Reads a graph in the format given by the extension (native or geojson).
+model::Graph read_graph(const std::filesystem::path& path);
+/// Serialises a graph in the format given by the extension (native, geojson, svg, dot).
+std::string serialise_graph(const model::Graph& graph, Format format);
+/// serialise_graph + write_file_atomic.
+void write_graph(const model::Graph& graph, const std::filesystem::path& path);
+
+}  // namespace routegraph::io

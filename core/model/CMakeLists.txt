@@ -1,0 +1,3 @@
+rg_add_module(model
+  SOURCES src/error.cpp src/graph.cpp src/topology.cpp
+  PUBLIC_DEPS Eigen3::Eigen)

@@ -1,0 +1,44 @@
+#pragma once
+// Editing operations on a Graph. Each checks its preconditions and throws ContractError with a
+// one-line message (naming the id) before changing anything, so a failed edit leaves the
+// graph as it was.
+#include <optional>
+#include <string>
+
+#include "routegraph/model/graph.hpp"
+
+namespace routegraph::model {
+
+/// Adds a node. Throws if the id is empty or already used by a node.
+void add_node(Graph& graph, Node node);
+
+/// Adds a corridor between existing nodes. Throws if the id is empty or taken, if a node is
+/// missing, or if from == to. An empty id is replaced by "<from>-<to>" (made unique with a
+/// numeric suffix).
+/// Returns the id used.
+std::string add_corridor(Graph& graph, Corridor corridor);
+
+/// Removes a node (and every corridor touching it) or a corridor, by id. Node ids are looked up
+/// first. Returns the number of corridors removed. Throws if nothing has this id.
+std::size_t remove_element(Graph& graph, const std::string& id);
+
+/// Moves a node; corridor geometries that end at it get their end vertex moved too.
+void move_node(Graph& graph, const std::string& node_id, const Vec2& position);
+
+/// Renames a node (updating corridor references) or a corridor. Throws if the new id is taken.
+void rename_element(Graph& graph, const std::string& old_id, const std::string& new_id);
+
+/// Splits corridor `corridor_id` at `offset` metres from its `from` end (0 < offset < length),
+/// inserting node `new_node_id` there. The two halves are "<id>" (from -> new node) and
+/// "<id>-2" unless `second_id` is given; width, oneway and name are copied; a measured length
+/// is shared out in proportion. Returns the second corridor's id.
+std::string split_corridor(Graph& graph, const std::string& corridor_id, double offset,
+                           const std::string& new_node_id,
+                           const std::optional<std::string>& second_id = std::nullopt);
+
+/// Merges node `remove_id` into `keep_id`: corridors of the removed node are re-attached to
+/// the kept one; corridors that would become self-loops are dropped. Returns how many were
+/// dropped.
+std::size_t merge_nodes(Graph& graph, const std::string& keep_id, const std::string& remove_id);
+
+}  // namespace routegraph::model

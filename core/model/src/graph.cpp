@@ -1,0 +1,42 @@
+#include "routegraph/model/graph.hpp"
+
+#include <algorithm>
+
+#include "routegraph/error.hpp"
+
+namespace routegraph::model {
+namespace {
+template <typename Vec, typename T = typename Vec::value_type>
+auto* find_by_id(Vec& items, const std::string& id) {
+  auto it = std::find_if(items.begin(), items.end(), [&](const auto& item) { return item.id == id; });
+  return it == items.end() ? nullptr : &*it;
+}
+}  // namespace
+
+const Node* Graph::find_node(const std::string& id) const { return find_by_id(nodes, id); }
+Node* Graph::find_node(const std::string& id) { return find_by_id(nodes, id); }
+const Corridor* Graph::find_corridor(const std::string& id) const { return find_by_id(corridors, id); }
+Corridor* Graph::find_corridor(const std::string& id) { return find_by_id(corridors, id); }
+
+double polyline_length(const std::vector<Vec2>& polyline) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < polyline.size(); ++i) length += (polyline[i] - polyline[i - 1]).norm();
+  return length;
+}
+
+std::vector<Vec2> corridor_polyline(const Graph& graph, const Corridor& corridor) {
+  if (corridor.geometry.size() >= 2) return corridor.geometry;
+  const Node* from = graph.find_node(corridor.from);
+  const Node* to = graph.find_node(corridor.to);
+  if (!from || !to)
+    throw ContractError("corridor '" + corridor.id + "' refers to missing node '" +
+                        (from ? corridor.to : corridor.from) + "'");
+  return {from->position, to->position};
+}
+
+double corridor_length(const Graph& graph, const Corridor& corridor) {
+  if (corridor.measured_length) return *corridor.measured_length;
+  return polyline_length(corridor_polyline(graph, corridor));
+}
+
+}  // namespace routegraph::model

@@ -1,0 +1,6 @@
+rg_add_module(validation
+  SOURCES src/issue.cpp src/registry.cpp src/ambiguity.cpp
+          src/checks/references.cpp src/checks/geometry.cpp src/checks/topology.cpp
+          src/checks/georef.cpp src/checks/ambiguity.cpp
+  PUBLIC_DEPS routegraph::model
+  PRIVATE_DEPS routegraph::geometry routegraph::geo)

@@ -1,0 +1,38 @@
+#pragma once
+// Which junctions can be told apart by the (turn angle, outgoing length) signatures of the
+// corners a robot drives through (RouteLoc's matching, without odometry noise beyond the given
+// tolerances).
+//
+// Definition: after k corners, junction j is *unique* if no other junction j' ends a sequence
+// of k successive junctions whose signatures match, pair by pair, a sequence of k successive
+// junctions ending in j. Two signatures match when their angles differ by at most
+// angle_tolerance_deg and their outgoing lengths by at most length_tolerance_ratio of the
+// longer one. Only ordinary junctions are compared (a U-turn is visible to the robot as such).
+#include <cstddef>
+#include <vector>
+
+#include "routegraph/model/topology.hpp"
+
+namespace routegraph::validation {
+
+struct AmbiguityOptions {
+  double angle_tolerance_deg = 20.0;   ///< degrees
+  double length_tolerance_ratio = 0.15;///< relative, of the longer length
+  int max_corners = 3;                 ///< k = 1 .. max_corners are evaluated (>= 1)
+};
+
+struct AmbiguityResult {
+  std::size_t junctions = 0;                ///< ordinary junctions compared
+  std::vector<std::size_t> unique_after;    ///< [k-1]: junctions unique after k corners
+  /// Per ordinary junction: the smallest k at which it is unique, 0 if not unique within
+  /// max_corners.
+  std::vector<int> corners_needed;
+  /// Per ordinary junction: how many other junctions it is confused with after max_corners.
+  std::vector<std::size_t> confusable_with;
+};
+
+/// Cost: O(k * P * d^2) where P is the number of matching signature pairs and d the number of
+/// predecessors of a junction. Throws ContractError if max_corners < 1.
+AmbiguityResult analyse_ambiguity(const model::Topology& topology, const AmbiguityOptions& options = {});
+
+}  // namespace routegraph::validation

@@ -1,0 +1,1 @@
+# Format readers (issue 4, 6) live here: topology/ osm/ geojson/ svg/ indoorgml/ occupancy/.

@@ -1,0 +1,13 @@
+# One GoogleTest executable per module: tests/unit/<module>/test_*.cpp
+function(rg_module_tests module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp)
+  if(sources)
+    rg_add_unit_test(test_${module} SOURCES ${sources} DEPS ${ARGN})
+  endif()
+endfunction()
+
+rg_module_tests(model routegraph::model)
+rg_module_tests(geo routegraph::geo)
+rg_module_tests(geometry routegraph::geometry)
+rg_module_tests(io routegraph::io routegraph::geo)
+rg_module_tests(validation routegraph::validation routegraph::io)
