@@ -1,0 +1,215 @@
+#include "routegraph/model/edit.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "routegraph/error.hpp"
+
+// Every operation validates all of its preconditions first and only then mutates, so that a
+// thrown ContractError leaves the graph exactly as it was.
+
+namespace routegraph::model {
+namespace {
+
+std::string quoted(const std::string& id) { return "'" + id + "'"; }
+
+void require_id(const std::string& id, const char* what) {
+  if (id.empty()) throw ContractError(std::string(what) + " id must not be empty");
+}
+
+const Node& require_node(const Graph& graph, const std::string& id) {
+  const Node* node = graph.find_node(id);
+  if (!node) throw ContractError("no node " + quoted(id));
+  return *node;
+}
+
+void require_free_node_id(const Graph& graph, const std::string& id) {
+  require_id(id, "node");
+  if (graph.find_node(id)) throw ContractError("node id " + quoted(id) + " is already used");
+}
+
+void require_free_corridor_id(const Graph& graph, const std::string& id) {
+  require_id(id, "corridor");
+  if (graph.find_corridor(id)) throw ContractError("corridor id " + quoted(id) + " is already used");
+}
+
+bool touches(const Corridor& corridor, const std::string& node_id) {
+  return corridor.from == node_id || corridor.to == node_id;
+}
+
+// "<base>", else "<base>-2", "<base>-3", ... : the first id no corridor uses.
+std::string unique_corridor_id(const Graph& graph, const std::string& base) {
+  if (!graph.find_corridor(base)) return base;
+  for (std::size_t suffix = 2;; ++suffix) {
+    std::string candidate = base + "-" + std::to_string(suffix);
+    if (!graph.find_corridor(candidate)) return candidate;
+  }
+}
+
+// Moves the geometry end points that sit on node `node_id` to `position`.
+void move_geometry_ends(Corridor& corridor, const std::string& node_id, const Vec2& position) {
+  if (corridor.geometry.empty()) return;
+  if (corridor.from == node_id) corridor.geometry.front() = position;
+  if (corridor.to == node_id) corridor.geometry.back() = position;
+}
+
+// A polyline cut in two at `distance` metres along it (0 < distance < its length).
+struct PolylineCut {
+  Vec2 point{0.0, 0.0};
+  std::vector<Vec2> first, second;  // both include the cut point
+};
+
+PolylineCut cut_polyline(const std::vector<Vec2>& polyline, double distance) {
+  PolylineCut cut;
+  double walked = 0.0;
+  std::size_t i = 1;
+  for (; i < polyline.size(); ++i) {
+    const double segment = (polyline[i] - polyline[i - 1]).norm();
+    if (walked + segment >= distance && segment > 0.0) {
+      cut.point = polyline[i - 1] + (polyline[i] - polyline[i - 1]) * ((distance - walked) / segment);
+      break;
+    }
+    walked += segment;
+  }
+  if (i == polyline.size()) i = polyline.size() - 1, cut.point = polyline.back();  // rounding
+  cut.first.assign(polyline.begin(), polyline.begin() + static_cast<std::ptrdiff_t>(i));
+  if (cut.first.back() != cut.point) cut.first.push_back(cut.point);
+  cut.second.push_back(cut.point);
+  const auto rest = polyline.begin() + static_cast<std::ptrdiff_t>(i);
+  cut.second.insert(cut.second.end(), (*rest == cut.point) ? rest + 1 : rest, polyline.end());
+  if (cut.second.size() < 2) cut.second.push_back(polyline.back());
+  return cut;
+}
+
+}  // namespace
+
+void add_node(Graph& graph, Node node) {
+  require_free_node_id(graph, node.id);
+  graph.nodes.push_back(std::move(node));
+}
+
+std::string add_corridor(Graph& graph, Corridor corridor) {
+  require_node(graph, corridor.from);
+  require_node(graph, corridor.to);
+  if (corridor.from == corridor.to)
+    throw ContractError("corridor from " + quoted(corridor.from) + " to itself: self-loops are not allowed");
+  if (corridor.id.empty())
+    corridor.id = unique_corridor_id(graph, corridor.from + "-" + corridor.to);
+  else
+    require_free_corridor_id(graph, corridor.id);
+  graph.corridors.push_back(std::move(corridor));
+  return graph.corridors.back().id;
+}
+
+std::size_t remove_element(Graph& graph, const std::string& id) {
+  if (graph.find_node(id)) {
+    const auto removed = std::erase_if(graph.corridors, [&](const Corridor& c) { return touches(c, id); });
+    std::erase_if(graph.nodes, [&](const Node& n) { return n.id == id; });
+    return removed;
+  }
+  if (graph.find_corridor(id)) return std::erase_if(graph.corridors, [&](const Corridor& c) { return c.id == id; });
+  throw ContractError("no node or corridor " + quoted(id));
+}
+
+void move_node(Graph& graph, const std::string& node_id, const Vec2& position) {
+  require_node(graph, node_id);
+  graph.find_node(node_id)->position = position;
+  for (Corridor& corridor : graph.corridors) move_geometry_ends(corridor, node_id, position);
+}
+
+void rename_element(Graph& graph, const std::string& old_id, const std::string& new_id) {
+  if (Node* node = graph.find_node(old_id)) {
+    if (new_id == old_id) return;
+    require_free_node_id(graph, new_id);
+    node->id = new_id;
+    for (Corridor& corridor : graph.corridors) {
+      if (corridor.from == old_id) corridor.from = new_id;
+      if (corridor.to == old_id) corridor.to = new_id;
+    }
+    return;
+  }
+  if (Corridor* corridor = graph.find_corridor(old_id)) {
+    if (new_id == old_id) return;
+    require_free_corridor_id(graph, new_id);
+    corridor->id = new_id;
+    return;
+  }
+  throw ContractError("no node or corridor " + quoted(old_id));
+}
+
+// `offset` is measured in the corridor's length as algorithms see it (corridor_length: the
+// measured length if set); the cut lies at the same fraction of the polyline.
+std::string split_corridor(Graph& graph, const std::string& corridor_id, double offset,
+                           const std::string& new_node_id, const std::optional<std::string>& second_id) {
+  const Corridor* original = graph.find_corridor(corridor_id);
+  if (!original) throw ContractError("no corridor " + quoted(corridor_id));
+  require_free_node_id(graph, new_node_id);
+  const std::string second = second_id.value_or(corridor_id + "-2");
+  require_free_corridor_id(graph, second);
+  const std::vector<Vec2> polyline = corridor_polyline(graph, *original);
+  const double geometric = polyline_length(polyline);
+  const double length = original->measured_length.value_or(geometric);
+  if (!std::isfinite(geometric) || !(geometric > 0.0) || !std::isfinite(length) || !(length > 0.0))
+    throw ContractError("corridor " + quoted(corridor_id) + " has no usable length to split");
+  if (!std::isfinite(offset) || !(offset > 0.0) || !(offset < length))
+    throw ContractError("split offset " + std::to_string(offset) + " m is not inside corridor " +
+                        quoted(corridor_id) + " (0 < offset < " + std::to_string(length) + ")");
+
+  const double fraction = offset / length;
+  PolylineCut cut = cut_polyline(polyline, fraction * geometric);
+
+  Node middle;
+  middle.id = new_node_id;
+  middle.position = cut.point;
+  const Node* from = graph.find_node(original->from);
+  const Node* to = graph.find_node(original->to);
+  if (from && to && from->level == to->level) middle.level = from->level;
+
+  Corridor tail = *original;  // copies width, oneway, name, provenance
+  tail.id = second;
+  tail.from = new_node_id;
+  Corridor head = *original;
+  head.to = new_node_id;
+  if (original->geometry.empty()) {
+    head.geometry.clear();
+    tail.geometry.clear();
+  } else {
+    head.geometry = std::move(cut.first);
+    tail.geometry = std::move(cut.second);
+  }
+  if (original->measured_length) {
+    head.measured_length = *original->measured_length * fraction;
+    tail.measured_length = *original->measured_length - *head.measured_length;
+  }
+
+  // All checks passed: mutate. Reserve first so that no insertion can fail half-way.
+  graph.nodes.reserve(graph.nodes.size() + 1);
+  graph.corridors.reserve(graph.corridors.size() + 1);
+  const auto position = std::find_if(graph.corridors.begin(), graph.corridors.end(),
+                                     [&](const Corridor& c) { return c.id == corridor_id; });
+  *position = std::move(head);
+  graph.corridors.insert(position + 1, std::move(tail));
+  graph.nodes.push_back(std::move(middle));
+  return second;
+}
+
+std::size_t merge_nodes(Graph& graph, const std::string& keep_id, const std::string& remove_id) {
+  const Vec2 keep_position = require_node(graph, keep_id).position;
+  require_node(graph, remove_id);
+  if (keep_id == remove_id) throw ContractError("cannot merge node " + quoted(keep_id) + " into itself");
+
+  const auto becomes_loop = [&](const Corridor& c) {
+    return (c.from == keep_id || c.from == remove_id) && (c.to == keep_id || c.to == remove_id);
+  };
+  const auto dropped = std::erase_if(graph.corridors, becomes_loop);
+  for (Corridor& corridor : graph.corridors) {
+    if (!touches(corridor, remove_id)) continue;
+    move_geometry_ends(corridor, remove_id, keep_position);
+    if (corridor.from == remove_id) corridor.from = keep_id;
+    if (corridor.to == remove_id) corridor.to = keep_id;
+  }
+  std::erase_if(graph.nodes, [&](const Node& n) { return n.id == remove_id; });
+  return dropped;
+}
+
+}  // namespace routegraph::model
