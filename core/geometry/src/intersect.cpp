@@ -1,1 +1,111 @@
-// placeholder: being written
+// The only translation unit of RouteGraph that includes CGAL (it compiles slowly).
+#include "routegraph/geometry/intersect.hpp"
+
+#include <CGAL/Bbox_2.h>
+#include <CGAL/Box_intersection_d/Box_with_info_d.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/intersections.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <tuple>
+#include <variant>
+
+namespace routegraph::geometry {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
+using Point = Kernel::Point_2;
+using Segment = Kernel::Segment_2;
+using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
+
+// One non-degenerate segment of an input polyline.
+struct SegmentRef {
+  std::size_t polyline = 0;  // index into the input vector
+  std::size_t vertex = 0;    // the segment runs from points[vertex] to points[vertex + 1]
+  Segment exact;
+};
+
+bool finite(const model::Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+
+// Near the first or last point of the polyline (where it ends at its node).
+bool near_end(const TaggedPolyline& line, const model::Vec2& p, double tolerance) {
+  return (p - line.points.front()).norm() <= tolerance || (p - line.points.back()).norm() <= tolerance;
+}
+
+model::Vec2 to_vec(const Point& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
+
+// Shortcut for the common case of two segments starting from one vertex in different
+// directions (every pair of corridors at a node): they meet only there. Avoids an exact
+// construction per pair. Returns false if the shortcut does not apply.
+bool shared_vertex_only(const Segment& a, const Segment& b, Point& shared) {
+  for (int i = 0; i < 2; ++i)
+    for (int k = 0; k < 2; ++k)
+      if (a.vertex(i) == b.vertex(k)) {
+        if (CGAL::collinear(a.vertex(i), a.vertex(1 - i), b.vertex(1 - k))) return false;
+        shared = a.vertex(i);
+        return true;
+      }
+  return false;
+}
+
+// The meeting point of two segments that intersect: the point itself, or the midpoint of a
+// collinear overlap (an overlap is one meeting, wherever it is).
+std::optional<model::Vec2> meeting_point(const Segment& a, const Segment& b) {
+  Point shared;
+  if (shared_vertex_only(a, b, shared)) return to_vec(shared);
+  const auto result = CGAL::intersection(a, b);
+  if (!result) return std::nullopt;
+  if (const Point* p = boost::get<Point>(&*result)) return to_vec(*p);
+  if (const Segment* s = boost::get<Segment>(&*result)) return to_vec(CGAL::midpoint(s->source(), s->target()));
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<Crossing> intersect(const std::vector<TaggedPolyline>& polylines, const IntersectOptions& options) {
+  std::vector<SegmentRef> segments;
+  std::vector<Box> boxes;
+  for (std::size_t l = 0; l < polylines.size(); ++l) {
+    const auto& points = polylines[l].points;
+    for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+      const model::Vec2& p = points[k];
+      const model::Vec2& q = points[k + 1];
+      if (!finite(p) || !finite(q) || p == q) continue;  // skipped: not finite or degenerate
+      boxes.emplace_back(CGAL::Bbox_2(std::min(p.x(), q.x()), std::min(p.y(), q.y()), std::max(p.x(), q.x()),
+                                      std::max(p.y(), q.y())),
+                         segments.size());
+      segments.push_back({l, k, Segment(Point(p.x(), p.y()), Point(q.x(), q.y()))});
+    }
+  }
+
+  std::vector<Crossing> crossings;
+  auto on_candidate = [&](const Box& box_a, const Box& box_b) {
+    const SegmentRef& a = segments[box_a.info()];
+    const SegmentRef& b = segments[box_b.info()];
+    const TaggedPolyline& line_a = polylines[a.polyline];
+    const TaggedPolyline& line_b = polylines[b.polyline];
+    if (line_a.tag == line_b.tag) return;  // same polyline (or same caller tag)
+    if (!CGAL::do_intersect(a.exact, b.exact)) return;  // exact, filtered predicate
+    const auto point = meeting_point(a.exact, b.exact);
+    if (!point) return;
+    const double tolerance = options.endpoint_tolerance_m;
+    if (near_end(line_a, *point, tolerance) && near_end(line_b, *point, tolerance)) return;  // common node
+    crossings.push_back({std::min(line_a.tag, line_b.tag), std::max(line_a.tag, line_b.tag), *point});
+  };
+  // Closed boxes: touching boxes (a T, a horizontal and a vertical segment) are candidates too.
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), on_candidate, std::ptrdiff_t(10),
+                                CGAL::Box_intersection_d::CLOSED);
+
+  // Deterministic order; a meeting at an interior vertex is found by two segments: keep one.
+  auto key = [](const Crossing& c) { return std::tuple(c.tag_a, c.tag_b, c.point.x(), c.point.y()); };
+  std::sort(crossings.begin(), crossings.end(), [&](const Crossing& l, const Crossing& r) { return key(l) < key(r); });
+  crossings.erase(std::unique(crossings.begin(), crossings.end(),
+                              [&](const Crossing& l, const Crossing& r) { return key(l) == key(r); }),
+                  crossings.end());
+  return crossings;
+}
+
+}  // namespace routegraph::geometry
