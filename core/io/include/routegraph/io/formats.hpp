@@ -17,6 +17,8 @@ enum class Format { native, geojson, svg, dot };
 /// Format from a file name: .rgx / .xml -> native, .geojson / .json -> geojson, .svg, .dot / .gv.
 /// Throws ContractError naming the path for any other extension.
 Format format_from_path(const std::filesystem::path& path);
+/// Human name of a format ("native XML", "graph GeoJSON", "SVG", "GraphViz DOT"), for messages.
+std::string_view format_name(Format format) noexcept;
 
 // --- native XML (docs/format.md). Version 1. -------------------------------------------------
 /// Parses native XML text; `source` names it in errors.
@@ -54,7 +56,11 @@ std::string read_file(const std::filesystem::path& path);
 /// On any failure the temporary file is removed, `path` is untouched, and Error is thrown.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
-/// Reads a graph in the format given by the extension (native or geojson).
+/// Parses text in a readable format (native or geojson); `source` names it in errors (e.g.
+/// "<stdin>"). Throws ContractError for svg/dot (write-only formats), InputError for bad text.
+model::Graph parse_graph(std::string_view text, Format format, const std::string& source);
+/// Reads a graph in the format given by the extension (native or geojson). Throws InputError
+/// if the file is missing, unreadable or malformed; ContractError for other extensions.
 model::Graph read_graph(const std::filesystem::path& path);
 /// Serialises a graph in the format given by the extension (native, geojson, svg, dot).
 std::string serialise_graph(const model::Graph& graph, Format format);
