@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# The main job on the bundled graphs: validate, summarise, picture, and write a report.
+# Usage: scripts/main-job.sh [OUT_DIR]   (needs a built ./build/editor-cli/routegraph)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-out}
+rg=${ROUTEGRAPH_BIN:-build/editor-cli/routegraph}
+mkdir -p "$out"
+report="$out/report.md"
+tmp_report=$(mktemp "$out/.report.XXXXXX")
+trap 'rm -f "$tmp_report"' EXIT
+{
+  echo "# RouteGraph main job — $(date -u +%Y-%m-%dT%H:%M:%SZ)"
+  echo
+  for graph in graphs/*.rgx; do
+    name=$(basename "$graph" .rgx)
+    echo "## $name"
+    echo
+    "$rg" --quiet info "$graph" --json > "$out/$name.info.json"
+    "$rg" --quiet validate "$graph" --json > "$out/$name.validation.json" || {
+      echo "validation of $graph found errors" >&2; exit 1; }
+    "$rg" --quiet export svg "$graph" -o "$out/$name.svg" --junction-angles
+    echo '```'
+    "$rg" info "$graph"
+    "$rg" validate "$graph" | tail -n 3
+    echo '```'
+    echo
+    echo "Picture: [$name.svg]($name.svg); validation: [$name.validation.json]($name.validation.json)"
+    echo
+  done
+} > "$tmp_report"
+mv "$tmp_report" "$report"
+trap - EXIT
+echo "wrote $report"
