@@ -1,0 +1,66 @@
+#pragma once
+// Reading drives from CARMEN logs and from the CSV drive format.
+//
+// Format choice (ReadOptions::format == automatic): the file is gzip-compressed if it starts
+// with the gzip magic bytes 1f 8b (whatever its name); then the name without a trailing ".gz"
+// decides: ".csv" = CSV, ".log"/".clf" = CARMEN; any other name is CSV if its first line is
+// the CSV header, else CARMEN.
+//
+// CARMEN (whitespace separated; lines of other types, '#' comments and blank lines ignored):
+//   ODOM x y theta tv rv accel timestamp [hostname logger_timestamp]
+//   FLASER n r_1..r_n x y theta odom_x odom_y odom_theta timestamp [hostname logger_timestamp]
+//   ROBOTLASER1 laser_type start_angle fov angular_resolution maximum_range accuracy
+//     remission_mode n r_1..r_n num_remissions rem_1..rem_m laser_x laser_y laser_theta
+//     robot_x robot_y robot_theta tv rv forward_safety_dist side_safety_dist turn_axis
+//     timestamp [hostname logger_timestamp]   (num_remissions block may be absent: old logs)
+//   PARAM robot_front_laser_max <metres> ...  (used for the no-return rule)
+// - Poses: from ODOM lines if the log has any; else from the laser lines' odometry fields
+//   (FLASER odom_x odom_y odom_theta, ROBOTLASER1 robot_x robot_y robot_theta).
+// - Side ranges: FLASER scans are taken to span 180 deg from -90 deg (CARMEN's front laser):
+//   beam 0 = right side, beam n-1 = left side. ROBOTLASER1 beams are at start_angle + i *
+//   angular_resolution; the side reading is the beam nearest to -90 / +90 deg, if one lies within
+//   one resolution step of it, else nullopt. Scans with fewer than 2 beams give no sides.
+// - With ODOM lines, each ODOM sample takes the ranges of the laser line nearest in time; ties
+//   (logs with rounded or equal timestamps) go to the laser line nearest in file order.
+//   ReadOptions::max_pairing_gap_s limits the time difference.
+// - No return: a range <= 0, or >= the no-return range. That range is, in order of precedence:
+//   ReadOptions::no_return_range if > 0; the line's own maximum_range (ROBOTLASER1); the log's
+//   PARAM robot_front_laser_max; else 50 m. (The SICK LMS writes 81.91 for "nothing seen",
+//   the Radish logs use 50 or 81.91 with robot_front_laser_max 50; side walls of a corridor
+//   are never 50 m away.)
+// - Time: a timestamp of 0, or one smaller than the previous line's, is replaced by the previous
+//   line's time (corrected Radish logs write 0 after every scan); counted in Drive::time_repairs.
+//
+// CSV: see write_csv in drive.hpp. Header `t,x,y,theta,left,right` required (spaces around
+// fields allowed); blank lines and lines starting with '#' ignored; left/right may be empty
+// (no return); t must not decrease; all numbers finite and ranges > 0.
+#include <filesystem>
+#include <limits>
+#include <string>
+
+#include "routegraph/drives/drive.hpp"
+
+namespace routegraph::drives {
+
+enum class DriveFormat { automatic, carmen, csv };
+
+struct ReadOptions {
+  DriveFormat format = DriveFormat::automatic;
+  /// false: the first malformed line throws routegraph::InputError(file, line, "", what).
+  /// true: malformed lines are skipped, counted in Drive::skipped_lines and the first
+  /// Drive::kMaxWarnings messages kept in Drive::warnings.
+  bool skip_bad_lines = false;
+  /// Metres; > 0 overrides the no-return range of CARMEN logs (see above).
+  double no_return_range = 0.0;
+  /// Seconds; an ODOM sample gets no ranges if the nearest laser line is further away in time.
+  /// Default: unlimited (the corrected Radish logs have one scan every ~3 s).
+  double max_pairing_gap_s = std::numeric_limits<double>::infinity();
+};
+
+/// Reads a drive (see the format notes above).
+/// Throws routegraph::InputError for a missing/unreadable file, a truncated or corrupt gzip
+/// stream, a malformed line (unless skip_bad_lines), or a file without any pose
+/// ("holds no samples").
+Drive read_drive(const std::filesystem::path& path, const ReadOptions& options = {});
+
+}  // namespace routegraph::drives

@@ -1,0 +1,64 @@
+#include "routegraph/drives/drive.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <ostream>
+
+#include "routegraph/error.hpp"
+
+namespace routegraph::drives {
+namespace {
+
+/// Shortest text that reads back as the same double.
+void put_number(std::ostream& out, double value) {
+  char buffer[32];
+  auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.write(buffer, end - buffer);
+}
+
+}  // namespace
+
+double path_length(std::span<const Sample> samples) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < samples.size(); ++i)
+    length += std::hypot(samples[i].x - samples[i - 1].x, samples[i].y - samples[i - 1].y);
+  return length;
+}
+
+double Drive::driven_distance() const { return path_length(samples); }
+
+std::size_t Drive::samples_with_both_ranges() const {
+  std::size_t count = 0;
+  for (const Sample& s : samples) count += (s.left && s.right) ? 1 : 0;
+  return count;
+}
+
+void write_csv(const Drive& drive, std::ostream& out) {
+  out << "t,x,y,theta,left,right\n";
+  for (const Sample& s : drive.samples) {
+    put_number(out, s.t);
+    out << ',';
+    put_number(out, s.x);
+    out << ',';
+    put_number(out, s.y);
+    out << ',';
+    put_number(out, s.theta);
+    out << ',';
+    if (s.left) put_number(out, *s.left);
+    out << ',';
+    if (s.right) put_number(out, *s.right);
+    out << '\n';
+  }
+  if (!out) throw Error("write_csv: cannot write the drive " + drive.source);
+}
+
+void write_csv(const Drive& drive, const std::filesystem::path& path) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw Error("write_csv: cannot open " + path.string() + " for writing");
+  write_csv(drive, out);
+  out.flush();
+  if (!out) throw Error("write_csv: cannot write " + path.string());
+}
+
+}  // namespace routegraph::drives

@@ -1,0 +1,122 @@
+#include "line_source.hpp"
+
+#include <zlib.h>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+
+#include "routegraph/error.hpp"
+
+namespace routegraph::drives::detail {
+
+bool is_gzip(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char magic[2] = {0, 0};
+  in.read(reinterpret_cast<char*>(magic), 2);
+  return in.gcount() == 2 && magic[0] == 0x1f && magic[1] == 0x8b;
+}
+
+LineSource::LineSource(const std::filesystem::path& path) : name_(path.string()) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(name_, "cannot open: not a readable file");
+  compressed_ = is_gzip(path);
+  // gzopen reads plain files transparently, so one code path serves both.
+  gzFile file = gzopen(name_.c_str(), "rb");
+  if (file == nullptr) throw InputError(name_, "cannot open");
+  gzbuffer(file, 1 << 16);
+  file_ = file;
+  buffer_.resize(1 << 16);
+}
+
+LineSource::~LineSource() {
+  if (file_ != nullptr) gzclose(static_cast<gzFile>(file_));
+}
+
+bool LineSource::next(std::string& line) {
+  auto file = static_cast<gzFile>(file_);
+  line.clear();
+  bool got_any = false;
+  for (;;) {
+    char* chunk = gzgets(file, buffer_.data(), static_cast<int>(buffer_.size()));
+    if (chunk == nullptr) break;
+    got_any = true;
+    line.append(chunk);
+    if (!line.empty() && line.back() == '\n') break;  // else: a line longer than the buffer
+  }
+  int code = Z_OK;
+  const char* message = gzerror(file, &code);
+  if (code != Z_OK && code != Z_STREAM_END) {
+    throw InputError(name_, line_number_ + 1, "",
+                     std::string(compressed_ ? "corrupt or truncated gzip data: "
+                                             : "read error: ") +
+                         (message != nullptr ? message : "unknown"));
+  }
+  if (!got_any) return false;
+  while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+  ++line_number_;
+  return true;
+}
+
+std::vector<std::string_view> split_whitespace(std::string_view line) {
+  std::vector<std::string_view> tokens;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+    std::size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
+    if (i > start) tokens.push_back(line.substr(start, i - start));
+  }
+  return tokens;
+}
+
+std::string_view trim(std::string_view text) {
+  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
+  while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
+  return text;
+}
+
+std::vector<std::string_view> split_fields(std::string_view line, char separator) {
+  std::vector<std::string_view> fields;
+  std::size_t start = 0;
+  for (;;) {
+    std::size_t end = line.find(separator, start);
+    fields.push_back(trim(line.substr(start, end == std::string_view::npos ? end : end - start)));
+    if (end == std::string_view::npos) break;
+    start = end + 1;
+  }
+  return fields;
+}
+
+bool parse_finite(std::string_view token, double& value) {
+  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  const char* end = token.data() + token.size();
+  auto [ptr, ec] = std::from_chars(token.data(), end, value);
+  return ec == std::errc() && ptr == end && std::isfinite(value);
+}
+
+bool parse_count(std::string_view token, std::size_t& value) {
+  const char* end = token.data() + token.size();
+  auto [ptr, ec] = std::from_chars(token.data(), end, value);
+  return ec == std::errc() && ptr == end && !token.empty();
+}
+
+void BadLines::report(const std::string& source, int line, const std::string& message) {
+  InputError error(source, line, "", message);
+  if (!skip_) throw error;
+  ++drive_.skipped_lines;
+  if (drive_.warnings.size() < Drive::kMaxWarnings) drive_.warnings.emplace_back(error.what());
+}
+
+double TimeKeeper::repair(double t) {
+  if (started_ && (t == 0.0 || t < last_)) {
+    ++drive_.time_repairs;
+    return last_;
+  }
+  started_ = true;
+  last_ = t;
+  return t;
+}
+
+}  // namespace routegraph::drives::detail
