@@ -1,1 +1,214 @@
-// placeholder: being written
+#include "routegraph/validation/ambiguity.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "routegraph/error.hpp"
+
+namespace routegraph::validation {
+namespace {
+
+using model::JunctionIndex;
+using PairKey = std::uint64_t;  // (lower junction << 32) | higher junction
+
+PairKey pair_key(JunctionIndex a, JunctionIndex b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<PairKey>(a) << 32) | b;
+}
+JunctionIndex first_of(PairKey key) { return static_cast<JunctionIndex>(key >> 32); }
+JunctionIndex second_of(PairKey key) { return static_cast<JunctionIndex>(key & 0xffffffffu); }
+
+double angle_difference_deg(double a, double b) {
+  const double d = std::fabs(a - b);
+  return d > 180.0 ? 360.0 - d : d;  // turn angles wrap at +-180
+}
+
+bool signatures_match(const model::Junction& a, const model::Junction& b, const AmbiguityOptions& options) {
+  return angle_difference_deg(a.angle_deg, b.angle_deg) <= options.angle_tolerance_deg &&
+         std::fabs(a.out_length - b.out_length) <= options.length_tolerance_ratio * std::max(a.out_length, b.out_length);
+}
+
+// Junctions sorted into cells of (angle, log length) at least as large as the tolerances,
+// so that matching signatures lie in the same or neighbouring cells.
+class SignatureCells {
+ public:
+  SignatureCells(const model::Topology& topology, std::size_t junctions, const AmbiguityOptions& options) {
+    const double tolerance = options.angle_tolerance_deg;
+    angle_cells_ = tolerance > 0.0 ? static_cast<std::int64_t>(std::clamp(std::floor(360.0 / tolerance), 1.0, 3.6e6))
+                                   : 3600000;
+    const double ratio = options.length_tolerance_ratio;
+    single_length_cell_ = ratio >= 1.0;  // every positive length matches every other
+    log_cell_ = ratio > 0.0 && ratio < 1.0 ? std::max(-std::log1p(-ratio), 1e-12) : 1e-12;
+    entries_.reserve(junctions);
+    for (JunctionIndex j = 0; j < junctions; ++j) entries_.push_back({cell_of(topology.junction(j)), j});
+    std::sort(entries_.begin(), entries_.end());
+    for (std::size_t i = 0; i < entries_.size();) {
+      std::size_t end = i;
+      while (end < entries_.size() && entries_[end].cell == entries_[i].cell) ++end;
+      ranges_.push_back({entries_[i].cell, i, end, 0});
+      i = end;
+    }
+  }
+
+  /// Calls f(range) for the junction's own cell and each neighbouring one (each once).
+  template <typename F>
+  void for_each_neighbour_cell(const model::Junction& junction, F&& f) const {
+    const Cell cell = cell_of(junction);
+    std::vector<Cell> cells;
+    if (cell.angle == kSpecial || cell.length == kSpecial) {
+      cells.push_back(cell);  // not finite / not positive: only exact partners can match
+    } else {
+      for (std::int64_t da = -1; da <= 1; ++da)
+        for (std::int64_t dl = -1; dl <= 1; ++dl)
+          cells.push_back({((cell.angle + da) % angle_cells_ + angle_cells_) % angle_cells_,
+                           single_length_cell_ ? cell.length : cell.length + dl});
+      std::sort(cells.begin(), cells.end());
+      cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    }
+    for (const Cell& c : cells) {
+      auto it = std::lower_bound(ranges_.begin(), ranges_.end(), c, [](const Range& r, const Cell& k) { return r.cell < k; });
+      if (it != ranges_.end() && it->cell == c) f(*it);
+    }
+  }
+  JunctionIndex member(std::size_t position) const { return entries_[position].junction; }
+  /// Counts, per cell, the junctions flagged in `flags` (crowded ones).
+  void count_flagged(const std::vector<bool>& flags) {
+    for (Range& r : ranges_) {
+      r.flagged = 0;
+      for (std::size_t i = r.begin; i < r.end; ++i) r.flagged += flags[entries_[i].junction];
+    }
+  }
+
+  struct Cell {
+    std::int64_t angle = 0, length = 0;
+    auto operator<=>(const Cell&) const = default;
+  };
+  struct Range {
+    Cell cell;
+    std::size_t begin = 0, end = 0;  // positions in the sorted entries
+    std::size_t flagged = 0;
+  };
+
+ private:
+  static constexpr std::int64_t kSpecial = std::numeric_limits<std::int64_t>::min();
+  struct Entry {
+    Cell cell;
+    JunctionIndex junction = 0;
+    auto operator<=>(const Entry&) const = default;
+  };
+
+  Cell cell_of(const model::Junction& junction) const {
+    Cell cell;
+    if (!std::isfinite(junction.angle_deg)) {
+      cell.angle = kSpecial;
+    } else {
+      const double shifted = std::fmod(std::fmod(junction.angle_deg + 180.0, 360.0) + 360.0, 360.0);  // [0, 360)
+      const double width = 360.0 / static_cast<double>(angle_cells_);
+      cell.angle = std::min(static_cast<std::int64_t>(shifted / width), angle_cells_ - 1);
+    }
+    const double length = junction.out_length;
+    if (!(length > 0.0) || !std::isfinite(length)) cell.length = kSpecial;
+    else if (!single_length_cell_) cell.length = static_cast<std::int64_t>(std::floor(std::log(length) / log_cell_));
+    return cell;
+  }
+
+  std::int64_t angle_cells_ = 1;
+  bool single_length_cell_ = false;
+  double log_cell_ = 1.0;
+  std::vector<Entry> entries_;
+  std::vector<Range> ranges_;
+};
+
+}  // namespace
+
+AmbiguityResult analyse_ambiguity(const model::Topology& topology, const AmbiguityOptions& options) {
+  if (options.max_corners < 1)
+    throw ContractError("analyse_ambiguity: max_corners must be >= 1, got " + std::to_string(options.max_corners));
+  const std::size_t count = topology.junction_count();
+  const auto junction = [&](JunctionIndex j) -> const model::Junction& { return topology.junction(j); };
+  SignatureCells cells(topology, count, options);
+
+  // Crowded junctions: too many candidates to track their pairs one by one.
+  std::vector<bool> crowded(count, false);
+  for (JunctionIndex j = 0; j < count; ++j) {
+    std::size_t candidates = 0;
+    cells.for_each_neighbour_cell(junction(j), [&](const auto& range) { candidates += range.end - range.begin; });
+    crowded[j] = candidates - 1 > options.max_candidates;
+  }
+  cells.count_flagged(crowded);
+
+  // R_1: matching signature pairs with at least one uncrowded member.
+  std::vector<PairKey> related;
+  for (JunctionIndex a = 0; a < count; ++a) {
+    if (crowded[a]) continue;
+    cells.for_each_neighbour_cell(junction(a), [&](const auto& range) {
+      for (std::size_t i = range.begin; i < range.end; ++i) {
+        const JunctionIndex b = cells.member(i);
+        if (b != a && signatures_match(junction(a), junction(b), options)) related.push_back(pair_key(a, b));
+      }
+    });
+  }
+  std::sort(related.begin(), related.end());
+  related.erase(std::unique(related.begin(), related.end()), related.end());
+
+  // Predecessors: ordinary junctions whose outgoing corridor is this one's incoming corridor.
+  const auto for_each_predecessor = [&](JunctionIndex j, auto&& f) {
+    for (JunctionIndex p : topology.junctions_into(junction(j).in))
+      if (p < count && f(p)) return true;  // p >= count: a turn-junction
+    return false;
+  };
+  const auto has_predecessor = [&](JunctionIndex j) { return for_each_predecessor(j, [](JunctionIndex) { return true; }); };
+
+  AmbiguityResult result;
+  result.junctions = count;
+  result.corners_needed.assign(count, 0);
+  result.unique_after.assign(static_cast<std::size_t>(options.max_corners), 0);
+  std::vector<std::size_t> partners(count);
+  for (int k = 1; k <= options.max_corners; ++k) {
+    if (k > 1) {
+      // R_k(a, b): R_{k-1}(a, b) and some predecessor pair was related after k-1 corners
+      // (a junction without predecessors keeps its status). R_k is a subset of R_{k-1}.
+      const std::vector<PairKey> previous = std::move(related);
+      const auto was_related = [&](JunctionIndex p, JunctionIndex q) {
+        if (p == q) return true;
+        if (crowded[p] && crowded[q]) return signatures_match(junction(p), junction(q), options);  // upper bound
+        return std::binary_search(previous.begin(), previous.end(), pair_key(p, q));
+      };
+      related.clear();
+      for (PairKey key : previous) {
+        const JunctionIndex a = first_of(key), b = second_of(key);
+        const bool keep = !has_predecessor(a) || !has_predecessor(b) ||
+                          for_each_predecessor(a, [&](JunctionIndex p) {
+                            return for_each_predecessor(b, [&](JunctionIndex q) { return was_related(p, q); });
+                          });
+        if (keep) related.push_back(key);
+      }
+    }
+    std::fill(partners.begin(), partners.end(), 0);
+    for (PairKey key : related) {
+      ++partners[first_of(key)];
+      ++partners[second_of(key)];
+    }
+    std::size_t unique = 0;
+    for (JunctionIndex j = 0; j < count; ++j) {
+      if (crowded[j] || partners[j] > 0) continue;
+      ++unique;
+      if (result.corners_needed[j] == 0) result.corners_needed[j] = k;
+    }
+    result.unique_after[static_cast<std::size_t>(k - 1)] = unique;
+  }
+
+  result.confusable_with = partners;
+  for (JunctionIndex j = 0; j < count; ++j) {
+    if (!crowded[j]) continue;
+    ++result.crowded;
+    std::size_t crowded_neighbours = 0;  // their pairs with j are not stored: count them all
+    cells.for_each_neighbour_cell(junction(j), [&](const auto& range) { crowded_neighbours += range.flagged; });
+    result.confusable_with[j] += crowded_neighbours - 1;
+  }
+  return result;
+}
+
+}  // namespace routegraph::validation

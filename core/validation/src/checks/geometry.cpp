@@ -1,1 +1,115 @@
-// placeholder: being written
+// Checks of positions in the plane: coordinates, coincident nodes, crossings without a node.
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <set>
+#include <tuple>
+
+#include "checks.hpp"
+#include "routegraph/geometry/intersect.hpp"
+
+namespace routegraph::validation::checks {
+
+void coordinate_invalid(const CheckContext& context) {
+  const double limit = context.options.max_abs_coordinate_m;
+  for (const model::Node& node : context.graph.nodes) {
+    const model::Vec2& p = node.position;
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
+      context.report(Severity::error, node.id, "position " + format_point(p) + " is not finite");
+    else if (std::fabs(p.x()) > limit || std::fabs(p.y()) > limit)
+      context.report(Severity::error, node.id,
+                     "position " + format_point(p) + " is farther than " + format_number(limit) +
+                         " m from the origin along x or y");
+  }
+}
+
+void coincident_nodes(const CheckContext& context) {
+  const double distance = context.options.coincident_node_distance_m;
+  if (!(distance > 0.0)) return;
+  const auto& nodes = context.graph.nodes;
+  // Square cells as large as the distance: a close pair lies in the same or adjacent cells.
+  using Cell = std::tuple<std::int64_t, std::int64_t, std::size_t>;  // cell x, cell y, node
+  constexpr double kMaxCell = 1e15;  // beyond this the cell index loses meaning
+  std::vector<std::optional<Cell>> cell_of(nodes.size());
+  std::vector<Cell> cells;
+  cells.reserve(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const double cx = std::floor(nodes[i].position.x() / distance), cy = std::floor(nodes[i].position.y() / distance);
+    if (!(std::fabs(cx) < kMaxCell && std::fabs(cy) < kMaxCell)) continue;  // node.coordinate_invalid
+    cell_of[i] = Cell{static_cast<std::int64_t>(cx), static_cast<std::int64_t>(cy), i};
+    cells.push_back(*cell_of[i]);
+  }
+  std::sort(cells.begin(), cells.end());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {  // node order: issues in element order
+    if (!cell_of[i]) continue;
+    const std::int64_t cx = std::get<0>(*cell_of[i]), cy = std::get<1>(*cell_of[i]);
+    for (std::int64_t dx = -1; dx <= 1; ++dx) {
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        auto it = std::lower_bound(cells.begin(), cells.end(), Cell{cx + dx, cy + dy, 0});
+        for (; it != cells.end() && std::get<0>(*it) == cx + dx && std::get<1>(*it) == cy + dy; ++it) {
+          const std::size_t j = std::get<2>(*it);
+          if (j <= i || nodes[i].id == nodes[j].id) continue;  // each pair once; same id: id.duplicate_node
+          const double apart = (nodes[i].position - nodes[j].position).norm();
+          if (apart >= distance) continue;
+          context.report(Severity::warning, nodes[i].id,
+                         "nodes '" + nodes[i].id + "' and '" + nodes[j].id + "' are " + format_number(apart) +
+                             " m apart (closer than " + format_number(distance) + " m)");
+        }
+      }
+    }
+  }
+}
+
+namespace {
+
+// The levels of a corridor's end nodes; empty if either end has no level (then it may meet
+// anything).
+std::set<std::string> levels_of(const std::unordered_map<std::string_view, const model::Node*>& nodes,
+                                const model::Corridor& corridor) {
+  std::set<std::string> levels;
+  for (const std::string* id : {&corridor.from, &corridor.to}) {
+    auto it = nodes.find(*id);
+    if (it == nodes.end() || !it->second->level) return {};
+    levels.insert(*it->second->level);
+  }
+  return levels;
+}
+
+bool on_different_levels(const std::set<std::string>& a, const std::set<std::string>& b) {
+  if (a.empty() || b.empty()) return false;
+  return std::none_of(a.begin(), a.end(), [&](const std::string& level) { return b.count(level) > 0; });
+}
+
+}  // namespace
+
+void crossing_without_node(const CheckContext& context) {
+  const auto& corridors = context.graph.corridors;
+  std::vector<geometry::TaggedPolyline> lines;
+  lines.reserve(corridors.size());
+  for (std::size_t i = 0; i < corridors.size(); ++i)
+    if (auto line = polyline_of(context, corridors[i])) lines.push_back({i, std::move(*line)});
+  // Geometry ends within the end point tolerance of each other count as meeting at the node.
+  geometry::IntersectOptions intersect_options;
+  intersect_options.endpoint_tolerance_m = std::max(context.options.endpoint_tolerance_m, 1e-9);
+  const auto crossings = geometry::intersect(lines, intersect_options);
+
+  const auto nodes = node_lookup(context.graph);
+  for (std::size_t k = 0; k < crossings.size();) {
+    // Crossings come sorted by corridor pair: one issue per pair, naming the first point.
+    std::size_t end = k;
+    while (end < crossings.size() && crossings[end].tag_a == crossings[k].tag_a &&
+           crossings[end].tag_b == crossings[k].tag_b)
+      ++end;
+    const model::Corridor& a = corridors[crossings[k].tag_a];
+    const model::Corridor& b = corridors[crossings[k].tag_b];
+    if (!on_different_levels(levels_of(nodes, a), levels_of(nodes, b))) {  // a bridge is no crossing
+      std::string message = "corridors '" + a.id + "' and '" + b.id + "' cross at " +
+                            format_point(crossings[k].point) + " where there is no node";
+      if (end - k > 1) message += " (" + std::to_string(end - k) + " meeting points)";
+      context.report(Severity::warning, a.id + "," + b.id, std::move(message));
+    }
+    k = end;
+  }
+}
+
+}  // namespace routegraph::validation::checks

@@ -1,1 +1,57 @@
-// placeholder: being written
+// Checks of ids and references: everything else relies on them.
+#include <unordered_map>
+
+#include "checks.hpp"
+
+namespace routegraph::validation::checks {
+namespace {
+
+// One error per id used more than once (at its first use), naming how often it is used.
+template <typename Item>
+void report_duplicates(const CheckContext& context, const std::vector<Item>& items, const char* what) {
+  std::unordered_map<std::string_view, std::size_t> uses;
+  uses.reserve(items.size());
+  for (const Item& item : items) ++uses[item.id];
+  for (const Item& item : items) {
+    if (item.id.empty()) continue;  // id.empty reports these
+    auto it = uses.find(item.id);
+    if (it->second < 2) continue;
+    context.report(Severity::error, item.id,
+                   std::string(what) + " id '" + item.id + "' is used " + std::to_string(it->second) + " times");
+    it->second = 0;  // report each id once
+  }
+}
+
+}  // namespace
+
+void dangling_node(const CheckContext& context) {
+  for (const model::Corridor& corridor : context.graph.corridors) {
+    for (const auto& [end, node] : {std::pair{"from", &corridor.from}, std::pair{"to", &corridor.to}}) {
+      if (context.topology.find_node(*node)) continue;
+      context.report(Severity::error, corridor.id,
+                     "corridor '" + corridor.id + "': " + end + " node '" + *node + "' does not exist");
+    }
+  }
+}
+
+void duplicate_node_id(const CheckContext& context) { report_duplicates(context, context.graph.nodes, "node"); }
+
+void duplicate_corridor_id(const CheckContext& context) {
+  report_duplicates(context, context.graph.corridors, "corridor");
+}
+
+void empty_id(const CheckContext& context) {
+  const auto& nodes = context.graph.nodes;
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    if (nodes[i].id.empty())
+      context.report(Severity::error, "",
+                     "node #" + std::to_string(i + 1) + " at " + format_point(nodes[i].position) + " has an empty id");
+  const auto& corridors = context.graph.corridors;
+  for (std::size_t i = 0; i < corridors.size(); ++i)
+    if (corridors[i].id.empty())
+      context.report(Severity::error, "",
+                     "corridor #" + std::to_string(i + 1) + " (from '" + corridors[i].from + "' to '" +
+                         corridors[i].to + "') has an empty id");
+}
+
+}  // namespace routegraph::validation::checks

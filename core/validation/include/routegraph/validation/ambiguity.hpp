@@ -19,6 +19,11 @@ struct AmbiguityOptions {
   double angle_tolerance_deg = 20.0;   ///< degrees
   double length_tolerance_ratio = 0.15;///< relative, of the longer length
   int max_corners = 3;                 ///< k = 1 .. max_corners are evaluated (>= 1)
+  /// A junction with more signature candidates than this (junctions in its own and the
+  /// neighbouring signature cells, see below) is "crowded": it is counted as not unique at
+  /// every k and pairs of crowded junctions are not stored (their relation is approximated by
+  /// the signature match). Bounds memory and time on very regular graphs (grids).
+  std::size_t max_candidates = 256;
 };
 
 struct AmbiguityResult {
@@ -27,12 +32,18 @@ struct AmbiguityResult {
   /// Per ordinary junction: the smallest k at which it is unique, 0 if not unique within
   /// max_corners.
   std::vector<int> corners_needed;
-  /// Per ordinary junction: how many other junctions it is confused with after max_corners.
+  /// Per ordinary junction: how many other junctions it is confused with after max_corners
+  /// (for a crowded junction an upper bound: crowded junctions in neighbouring cells count).
   std::vector<std::size_t> confusable_with;
+  std::size_t crowded = 0;  ///< junctions over max_candidates, treated conservatively
 };
 
-/// Cost: O(k * P * d^2) where P is the number of matching signature pairs and d the number of
-/// predecessors of a junction. Throws ContractError if max_corners < 1.
+/// Matching pairs are found by sorting junctions into cells of (angle, log length) no smaller
+/// than the tolerances, so only neighbouring cells are compared; the pair relation is then
+/// narrowed corner by corner through predecessors (docs/validation.md).
+/// Cost: O(J log J + k * P * d^2 log P) where J is the number of junctions, P <= J *
+/// max_candidates the number of stored matching pairs and d the number of predecessors of a
+/// junction. Throws ContractError if max_corners < 1.
 AmbiguityResult analyse_ambiguity(const model::Topology& topology, const AmbiguityOptions& options = {});
 
 }  // namespace routegraph::validation

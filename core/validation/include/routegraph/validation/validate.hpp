@@ -3,6 +3,7 @@
 // check in one place) and selected by id patterns. An exception thrown inside a check is
 // turned into an error-level Issue with check id "internal.check_failed" at this edge.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct Options {
   double max_plausible_width_m = 60.0;       ///< wider than any corridor or square (warning)
   double max_abs_coordinate_m = 1.0e7;       ///< |x|, |y| beyond this: error (out of range)
   AmbiguityOptions ambiguity;                ///< signature tolerances, corners considered
+  double parallel_length_ratio = 0.10;       ///< duplicate_parallel: lengths within this ratio
 };
 
 /// The data a check sees. `report` appends an Issue carrying the running check's id.
@@ -37,10 +39,14 @@ class CheckContext {
   const Options& options;
   void report(Severity severity, std::string element_id, std::string message) const;
   void set_check_id(std::string id) { check_id_ = std::move(id); }
+  /// analyse_ambiguity(topology, options.ambiguity), computed on first use and shared by the
+  /// checks of one validate() run. Throws ContractError like analyse_ambiguity.
+  const AmbiguityResult& ambiguity() const;
 
  private:
   std::vector<Issue>& sink_;
   std::string check_id_;
+  mutable std::optional<AmbiguityResult> ambiguity_;
 };
 
 struct Check {
@@ -52,7 +58,8 @@ struct Check {
 
 class Registry {
  public:
-  /// Adds a check. Throws ContractError if the id is already registered.
+  /// Adds a check. Throws ContractError if the id is empty or already registered, or `run` is
+  /// empty.
   void add(Check check);
   const std::vector<Check>& checks() const noexcept { return checks_; }
   /// Checks whose ids match the comma-separated patterns: "*" wildcards, "-" prefix excludes
@@ -74,7 +81,8 @@ struct Report {
   bool has_errors() const noexcept { return errors > 0; }
 };
 
-/// Runs the selected checks on a graph.
+/// Runs the selected checks on a graph, in registry order. Throws ContractError for a bad
+/// selection (see Registry::select); never throws because of the graph's content.
 Report validate(const model::Graph& graph, const Registry& registry, const std::string& selection = "",
                 const Options& options = {});
 Report validate(const model::Graph& graph, const std::string& selection = "", const Options& options = {});

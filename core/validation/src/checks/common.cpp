@@ -1,0 +1,61 @@
+#include <cmath>
+#include <cstdio>
+
+#include "checks.hpp"
+
+namespace routegraph::validation::checks {
+
+std::string format_number(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buffer[64];
+  if (std::fabs(value) >= 1e9) {
+    std::snprintf(buffer, sizeof buffer, "%.4g", value);
+    return buffer;
+  }
+  std::snprintf(buffer, sizeof buffer, "%.3f", value);
+  std::string text = buffer;
+  while (text.back() == '0') text.pop_back();
+  if (text.back() == '.') text.pop_back();
+  if (text == "-0") text = "0";
+  return text;
+}
+
+std::string format_point(const model::Vec2& point) {
+  return "(" + format_number(point.x()) + ", " + format_number(point.y()) + ")";
+}
+
+std::string format_id_list(const std::vector<std::string>& ids, std::size_t total) {
+  std::string text;
+  for (std::size_t i = 0; i < ids.size(); ++i) text += (i ? ", '" : "'") + ids[i] + "'";
+  if (total > ids.size()) text += " and " + std::to_string(total - ids.size()) + " more";
+  return text;
+}
+
+std::optional<std::vector<model::Vec2>> polyline_of(const CheckContext& context, const model::Corridor& corridor) {
+  if (corridor.geometry.size() >= 2) return corridor.geometry;
+  const auto from = context.topology.find_node(corridor.from);
+  const auto to = context.topology.find_node(corridor.to);
+  if (!from || !to) return std::nullopt;
+  return std::vector<model::Vec2>{context.topology.node_position(*from), context.topology.node_position(*to)};
+}
+
+std::optional<double> geometric_length(const CheckContext& context, const model::Corridor& corridor) {
+  const auto line = polyline_of(context, corridor);
+  if (!line) return std::nullopt;
+  return model::polyline_length(*line);
+}
+
+std::optional<double> effective_length(const CheckContext& context, const model::Corridor& corridor) {
+  if (corridor.measured_length) return corridor.measured_length;
+  return geometric_length(context, corridor);
+}
+
+std::unordered_map<std::string_view, const model::Node*> node_lookup(const model::Graph& graph) {
+  std::unordered_map<std::string_view, const model::Node*> lookup;
+  lookup.reserve(graph.nodes.size());
+  for (const model::Node& node : graph.nodes) lookup.emplace(node.id, &node);
+  return lookup;
+}
+
+}  // namespace routegraph::validation::checks

@@ -1,0 +1,124 @@
+// Per-corridor checks: lengths, widths, geometry ends, loops and duplicates.
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "checks.hpp"
+
+namespace routegraph::validation::checks {
+namespace {
+
+std::string metres(double value) { return format_number(value) + " m"; }
+
+// Warns when a valid value lies outside [low, high].
+void report_outside(const CheckContext& context, const model::Corridor& corridor, const char* what, double value,
+                    double low, double high) {
+  if (!positive_finite(value) || (value >= low && value <= high)) return;
+  context.report(Severity::warning, corridor.id,
+                 std::string(what) + " " + metres(value) + " is outside the plausible range [" + format_number(low) +
+                     ", " + format_number(high) + "] m");
+}
+
+}  // namespace
+
+void length_invalid(const CheckContext& context) {
+  for (const model::Corridor& corridor : context.graph.corridors) {
+    if (corridor.measured_length && !positive_finite(*corridor.measured_length))
+      context.report(Severity::error, corridor.id,
+                     "measured length " + metres(*corridor.measured_length) + " is not a positive finite length");
+    const auto geometric = geometric_length(context, corridor);
+    if (geometric && !positive_finite(*geometric))
+      context.report(Severity::error, corridor.id,
+                     "geometric length " + metres(*geometric) + " is not a positive finite length");
+  }
+}
+
+void length_implausible(const CheckContext& context) {
+  const Options& o = context.options;
+  for (const model::Corridor& corridor : context.graph.corridors)
+    if (const auto length = effective_length(context, corridor))
+      report_outside(context, corridor, corridor.measured_length ? "measured length" : "length", *length,
+                     o.min_plausible_length_m, o.max_plausible_length_m);
+}
+
+void width_invalid(const CheckContext& context) {
+  for (const model::Corridor& corridor : context.graph.corridors)
+    if (corridor.width && !positive_finite(*corridor.width))
+      context.report(Severity::error, corridor.id, "width " + metres(*corridor.width) + " is not a positive finite width");
+}
+
+void width_implausible(const CheckContext& context) {
+  const Options& o = context.options;
+  for (const model::Corridor& corridor : context.graph.corridors)
+    if (corridor.width)
+      report_outside(context, corridor, "width", *corridor.width, o.min_plausible_width_m, o.max_plausible_width_m);
+}
+
+void geometry_endpoint_mismatch(const CheckContext& context) {
+  const double tolerance = context.options.endpoint_tolerance_m;
+  for (const model::Corridor& corridor : context.graph.corridors) {
+    const auto& geometry = corridor.geometry;
+    if (geometry.empty()) continue;  // the straight segment between the nodes
+    if (geometry.size() == 1) {
+      context.report(Severity::error, corridor.id, "geometry has a single point; it needs at least its two end points");
+      continue;
+    }
+    for (const auto& [end, node_id, point] : {std::tuple{"starts", &corridor.from, geometry.front()},
+                                              std::tuple{"ends", &corridor.to, geometry.back()}}) {
+      const auto node = context.topology.find_node(*node_id);
+      if (!node) continue;  // reference.dangling_node
+      const double distance = (point - context.topology.node_position(*node)).norm();
+      if (distance <= tolerance) continue;  // NaN falls through: reported too
+      context.report(Severity::error, corridor.id,
+                     std::string("geometry ") + end + " at " + format_point(point) + ", " + metres(distance) +
+                         " from its node '" + *node_id + "' (tolerance " + metres(tolerance) + ")");
+    }
+  }
+}
+
+void length_mismatch(const CheckContext& context) {
+  const Options& o = context.options;
+  for (const model::Corridor& corridor : context.graph.corridors) {
+    if (!corridor.measured_length || !positive_finite(*corridor.measured_length)) continue;
+    const auto geometric = geometric_length(context, corridor);
+    if (!geometric || !positive_finite(*geometric)) continue;  // corridor.length_invalid
+    const double difference = std::fabs(*corridor.measured_length - *geometric);
+    if (difference <= o.length_mismatch_ratio * *geometric || difference <= o.length_mismatch_min_m) continue;
+    context.report(Severity::warning, corridor.id,
+                   "measured length " + metres(*corridor.measured_length) + " differs from the geometric length " +
+                       metres(*geometric) + " by " + metres(difference) + " (" +
+                       format_number(100.0 * difference / *geometric) + " %)");
+  }
+}
+
+void self_loop(const CheckContext& context) {
+  for (const model::Corridor& corridor : context.graph.corridors)
+    if (corridor.from == corridor.to)
+      context.report(Severity::warning, corridor.id, "corridor starts and ends at the same node '" + corridor.from + "'");
+}
+
+void duplicate_parallel(const CheckContext& context) {
+  const double ratio = context.options.parallel_length_ratio;
+  const auto& corridors = context.graph.corridors;
+  // Corridors grouped by their unordered pair of end nodes (key length-prefixed, so that the
+  // pairs ("ab", "c") and ("a", "bc") differ).
+  std::unordered_map<std::string, std::vector<std::size_t>> by_ends;
+  for (std::size_t i = 0; i < corridors.size(); ++i) {
+    const model::Corridor& corridor = corridors[i];
+    const auto length = effective_length(context, corridor);
+    if (!length || !positive_finite(*length)) continue;
+    const auto& [low, high] = std::minmax(corridor.from, corridor.to);
+    std::vector<std::size_t>& group = by_ends[std::to_string(low.size()) + ":" + low + high];
+    for (std::size_t earlier : group) {
+      const double other = *effective_length(context, corridors[earlier]);
+      if (std::fabs(other - *length) > ratio * std::max(other, *length)) continue;
+      context.report(Severity::warning, corridor.id,
+                     "joins '" + low + "' and '" + high + "' like corridor '" + corridors[earlier].id +
+                         "', with nearly the same length (" + metres(*length) + " vs " + metres(other) + ")");
+      break;  // one report per corridor
+    }
+    group.push_back(i);
+  }
+}
+
+}  // namespace routegraph::validation::checks

@@ -1,0 +1,57 @@
+#include "routegraph/validation/validate.hpp"
+
+#include <exception>
+
+namespace routegraph::validation {
+
+CheckContext::CheckContext(const model::Graph& graph_, const model::Topology& topology_, const Options& options_,
+                           std::vector<Issue>& sink)
+    : graph(graph_), topology(topology_), options(options_), sink_(sink) {}
+
+void CheckContext::report(Severity severity, std::string element_id, std::string message) const {
+  sink_.push_back(Issue{severity, check_id_, std::move(element_id), std::move(message)});
+}
+
+const AmbiguityResult& CheckContext::ambiguity() const {
+  if (!ambiguity_) ambiguity_ = analyse_ambiguity(topology, options.ambiguity);
+  return *ambiguity_;
+}
+
+Report validate(const model::Graph& graph, const Registry& registry, const std::string& selection,
+                const Options& options) {
+  const std::vector<const Check*> selected = registry.select(selection);
+  const model::Topology topology(graph);
+  Report report;
+  CheckContext context(graph, topology, options, report.issues);
+  for (const Check* check : selected) {
+    context.set_check_id(check->id);
+    report.checks_run.push_back(check->id);
+    // A failing check must not hide the results of the others: report it and go on.
+    auto failed = [&](const std::string& what) {
+      report.issues.push_back({Severity::error, "internal.check_failed", "",
+                               "check '" + check->id + "' failed: " + what});
+    };
+    try {
+      check->run(context);
+    } catch (const std::exception& e) {
+      failed(e.what());
+    } catch (...) {
+      failed("unknown exception");
+    }
+  }
+  for (const Issue& issue : report.issues) {
+    switch (issue.severity) {
+      case Severity::error: ++report.errors; break;
+      case Severity::warning: ++report.warnings; break;
+      case Severity::info: ++report.infos; break;
+    }
+  }
+  return report;
+}
+
+Report validate(const model::Graph& graph, const std::string& selection, const Options& options) {
+  static const Registry builtin = builtin_registry();
+  return validate(graph, builtin, selection, options);
+}
+
+}  // namespace routegraph::validation
