@@ -17,8 +17,8 @@ using OrderedJson = nlohmann::ordered_json;
 /// Ends of a LineString this close (metres) to their nodes count as lying on them: absorbs the
 /// rounding of written coordinates (1e-9 degree is about 0.1 mm).
 constexpr double kEndTolerance = 1e-3;
-/// Written coordinates are rounded to this many degrees: below 0.1 mm, and short numbers.
-constexpr double kDegreeQuantum = 1e-9;
+/// Written coordinates are rounded to 1 / kDegreesScale degree: below 0.1 mm, and short numbers.
+constexpr double kDegreesScale = 1e9;
 
 
 class GeojsonReader {
@@ -239,7 +239,9 @@ OrderedJson geo_position(const geo::LocalFrame& frame, const model::Vec2& local,
   require_finite(local.x(), what + " x");
   require_finite(local.y(), what + " y");
   const geo::GeoPoint point = frame.to_geo(local);
-  auto quantise = [](double degrees) { return std::round(degrees / kDegreeQuantum) * kDegreeQuantum; };
+  // Dividing the rounded integer gives the double nearest to the 9-decimal value, which then
+  // prints with at most 9 decimals.
+  auto quantise = [](double degrees) { return std::round(degrees * kDegreesScale) / kDegreesScale; };
   return OrderedJson::array({quantise(point.lon), quantise(point.lat)});
 }
 

@@ -25,7 +25,7 @@ std::string parse_error_text(const tinyxml2::XMLDocument& document) {
     case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: return "no XML element found (empty or not XML)";
     case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: return "closing tag does not match the open element";
     case tinyxml2::XML_ERROR_PARSING_ELEMENT: return "malformed or unclosed element (truncated file?)";
-    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: return "malformed attribute";
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: return "malformed attribute (missing quote, or truncated file?)";
     case tinyxml2::XML_ERROR_PARSING_TEXT: return "malformed text (truncated file?)";
     case tinyxml2::XML_ERROR_PARSING_CDATA: return "malformed CDATA section";
     case tinyxml2::XML_ERROR_PARSING_COMMENT: return "malformed comment";
