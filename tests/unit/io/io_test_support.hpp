@@ -48,16 +48,17 @@ inline model::Graph office_graph() {
   return graph;
 }
 
-/// The first ```xml block of docs/format.md (the native format's example).
-inline std::string docs_native_example() {
+/// The first ```<language> block of docs/format.md ("xml": native example, "json": GeoJSON).
+inline std::string docs_example(const std::string& language) {
   std::ifstream stream(std::string(ROUTEGRAPH_SOURCE_DIR) + "/docs/format.md");
   std::stringstream buffer;
   buffer << stream.rdbuf();
   const std::string text = buffer.str();
-  const auto start = text.find("```xml\n");
+  const std::string fence = "```" + language + "\n";
+  const auto start = text.find(fence);
   if (start == std::string::npos) return {};
-  const auto end = text.find("```", start + 7);
-  return text.substr(start + 7, end - start - 7);
+  const auto end = text.find("```", start + fence.size());
+  return text.substr(start + fence.size(), end - start - fence.size());
 }
 
 /// Random graphs with every optional field, hostile text and awkward doubles.

@@ -13,6 +13,14 @@ namespace {
 
 using testing::expect_same_graph;
 
+TEST(GeoJson, DocsExampleMatchesTheNativeExample) {
+  const std::string example = testing::docs_example("json");
+  ASSERT_FALSE(example.empty()) << "docs/format.md has no ```json example";
+  const model::Graph graph = parse_geojson(example, "format.md");
+  const model::Graph native = parse_native(testing::docs_example("xml"), "format.md");
+  expect_same_graph(native, graph, 1e-3);
+}
+
 TEST(GeoJson, RoundTripKeepsPositionsWithinOneMillimetreAndEverythingElseExactly) {
   const model::Graph graph = testing::office_graph();
   const std::string text = write_geojson(graph);

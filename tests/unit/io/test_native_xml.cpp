@@ -13,7 +13,7 @@ namespace {
 using testing::expect_same_graph;
 
 TEST(NativeXml, DocsExampleReadsAndWritesBackByteIdentical) {
-  const std::string example = testing::docs_native_example();
+  const std::string example = testing::docs_example("xml");
   ASSERT_FALSE(example.empty()) << "docs/format.md has no ```xml example";
   const model::Graph graph = parse_native(example, "format.md");
   EXPECT_EQ(graph.name, "office");
