@@ -12,7 +12,7 @@
 //   ROBOTLASER1 laser_type start_angle fov angular_resolution maximum_range accuracy
 //     remission_mode n r_1..r_n num_remissions rem_1..rem_m laser_x laser_y laser_theta
 //     robot_x robot_y robot_theta tv rv forward_safety_dist side_safety_dist turn_axis
-//     timestamp [hostname logger_timestamp]   (num_remissions block may be absent: old logs)
+//     timestamp [hostname logger_timestamp]   (the CARMEN 0.7 layout, remission count included)
 //   PARAM robot_front_laser_max <metres> ...  (used for the no-return rule)
 // - Poses: from ODOM lines if the log has any; else from the laser lines' odometry fields
 //   (FLASER odom_x odom_y odom_theta, ROBOTLASER1 robot_x robot_y robot_theta).
