@@ -1,0 +1,25 @@
+#pragma once
+// Every subcommand of `routegraph`, one file each in this directory. main() registers them in
+// the order listed here (which is also the order of `routegraph --help`).
+#include "common.hpp"
+
+namespace routegraph::cli {
+
+// reading and checking
+Registration register_info(CLI::App& app, const Context& context);
+Registration register_validate(CLI::App& app, const Context& context);
+Registration register_junctions(CLI::App& app, const Context& context);
+// formats
+Registration register_convert(CLI::App& app, const Context& context);
+Registration register_export(CLI::App& app, const Context& context);
+// editing
+Registration register_add_node(CLI::App& app, const Context& context);
+Registration register_add_corridor(CLI::App& app, const Context& context);
+Registration register_remove(CLI::App& app, const Context& context);
+Registration register_move_node(CLI::App& app, const Context& context);
+Registration register_rename(CLI::App& app, const Context& context);
+Registration register_set(CLI::App& app, const Context& context);
+Registration register_split(CLI::App& app, const Context& context);
+Registration register_merge_nodes(CLI::App& app, const Context& context);
+
+}  // namespace routegraph::cli

@@ -1,0 +1,19 @@
+# CLI tests: one CTest test per fixture directory tests/cli/<command>/{okay,fail}-<name>/,
+# run by run-fixture.sh (convention in README.md). Label "cli".
+if(NOT TARGET routegraph)
+  return()
+endif()
+find_program(BASH_PROGRAM bash REQUIRED)
+file(GLOB fixtures LIST_DIRECTORIES true CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/*/okay-* ${CMAKE_CURRENT_SOURCE_DIR}/*/fail-*)
+foreach(fixture IN LISTS fixtures)
+  if(NOT IS_DIRECTORY ${fixture})
+    continue()
+  endif()
+  get_filename_component(name ${fixture} NAME)
+  get_filename_component(command_dir ${fixture} DIRECTORY)
+  get_filename_component(command ${command_dir} NAME)
+  add_test(NAME cli.${command}.${name}
+           COMMAND ${BASH_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/run-fixture.sh $<TARGET_FILE:routegraph> ${fixture})
+  set_tests_properties(cli.${command}.${name} PROPERTIES LABELS cli TIMEOUT 60)
+endforeach()
