@@ -26,8 +26,6 @@ int main(int argc, char** argv) {
   CLI::App app{"Inspect, check, convert and edit route graphs (topological-metric maps of buildings).",
                "routegraph"};
   app.set_version_flag("--version", std::string("routegraph ") + ROUTEGRAPH_VERSION);
-  app.footer("Exit codes: 0 ok, 1 issues found or the run failed, 2 usage error.\n"
-             "Run 'routegraph COMMAND --help' for a command's options.");
   app.require_subcommand(1);
   app.fallthrough();  // global options may follow the command
 
@@ -43,6 +41,9 @@ int main(int argc, char** argv) {
       register_set(app, context),        register_split(app, context),
       register_merge_nodes(app, context),
   };
+  // After the commands, so that they do not inherit it.
+  app.footer("Exit codes: 0 ok, 1 issues found or the run failed, 2 usage error.\n"
+             "Run 'routegraph COMMAND --help' for a command's options.");
 
   // CLI11 would only say "a subcommand is required" for a misspelt command.
   for (int i = 1; i < argc; ++i) {

@@ -88,11 +88,20 @@ int run_set(const SetOptions& options, const Context& context) {
 Registration register_set(CLI::App& app, const Context& context) {
   return register_command<SetOptions>(
       app, context, "set",
-      "Set a property: 'set GRAPH ID PROPERTY VALUE' (node: name, level; corridor: name, width, length, "
-      "oneway) or 'set GRAPH PROPERTY VALUE' (graph: name, origin LAT,LON[,ALT]); \"\" clears",
+      "Set a property of a node, a corridor or the graph",
       [](CLI::App& sub, SetOptions& o) {
         add_edit_arguments(sub, o.target);
-        sub.add_option("WORDS", o.words, "[ID] PROPERTY VALUE")->required()->expected(2, 3);
+        sub.add_option("WORDS", o.words, "ID PROPERTY VALUE, or PROPERTY VALUE for the graph")
+            ->required()
+            ->expected(2, 3)
+            ->type_name("[ID] PROPERTY VALUE");
+        sub.footer(
+            "Element properties: set GRAPH ID PROPERTY VALUE\n"
+            "  node:     name TEXT, level TEXT\n"
+            "  corridor: name TEXT, width METRES, length METRES (measured), oneway true|false\n"
+            "Graph properties: set GRAPH PROPERTY VALUE\n"
+            "  name TEXT, origin LAT,LON[,ALT] (degrees WGS84, metres)\n"
+            "An empty VALUE (\"\") clears an optional property (name, level, width, length, origin).");
       },
       run_set);
 }
