@@ -37,14 +37,19 @@ bool near_end(const TaggedPolyline& line, const model::Vec2& p, double tolerance
 
 model::Vec2 to_vec(const Point& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
 
-// Shortcut for the common case of two segments starting from one vertex in different
-// directions (every pair of corridors at a node): they meet only there. Avoids an exact
-// construction per pair. Returns false if the shortcut does not apply.
+// Shortcut for the common case of two segments sharing a vertex (every pair of corridors at
+// a node, consecutive segments along a line): unless they run along each other from there,
+// they meet only at that vertex. Avoids an exact construction per pair. Returns false if the
+// shortcut does not apply.
 bool shared_vertex_only(const Segment& a, const Segment& b, Point& shared) {
   for (int i = 0; i < 2; ++i)
     for (int k = 0; k < 2; ++k)
       if (a.vertex(i) == b.vertex(k)) {
-        if (CGAL::collinear(a.vertex(i), a.vertex(1 - i), b.vertex(1 - k))) return false;
+        const Point& a_far = a.vertex(1 - i);
+        const Point& b_far = b.vertex(1 - k);
+        if (CGAL::collinear(a_far, a.vertex(i), b_far) &&
+            !CGAL::collinear_are_strictly_ordered_along_line(a_far, a.vertex(i), b_far))
+          return false;  // they overlap
         shared = a.vertex(i);
         return true;
       }

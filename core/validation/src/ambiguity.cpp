@@ -1,6 +1,7 @@
 #include "routegraph/validation/ambiguity.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -56,20 +57,22 @@ class SignatureCells {
   template <typename F>
   void for_each_neighbour_cell(const model::Junction& junction, F&& f) const {
     const Cell cell = cell_of(junction);
-    std::vector<Cell> cells;
+    std::array<Cell, 9> cells;
+    std::size_t used = 0;
     if (cell.angle == kSpecial || cell.length == kSpecial) {
-      cells.push_back(cell);  // not finite / not positive: only exact partners can match
+      cells[used++] = cell;  // not finite / not positive: only exact partners can match
     } else {
       for (std::int64_t da = -1; da <= 1; ++da)
-        for (std::int64_t dl = -1; dl <= 1; ++dl)
-          cells.push_back({((cell.angle + da) % angle_cells_ + angle_cells_) % angle_cells_,
-                           single_length_cell_ ? cell.length : cell.length + dl});
-      std::sort(cells.begin(), cells.end());
-      cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+        for (std::int64_t dl = -1; dl <= 1; ++dl) {
+          const Cell c{((cell.angle + da) % angle_cells_ + angle_cells_) % angle_cells_,
+                       single_length_cell_ ? cell.length : cell.length + dl};
+          if (std::find(cells.begin(), cells.begin() + used, c) == cells.begin() + used) cells[used++] = c;
+        }
     }
-    for (const Cell& c : cells) {
-      auto it = std::lower_bound(ranges_.begin(), ranges_.end(), c, [](const Range& r, const Cell& k) { return r.cell < k; });
-      if (it != ranges_.end() && it->cell == c) f(*it);
+    for (std::size_t i = 0; i < used; ++i) {
+      auto it = std::lower_bound(ranges_.begin(), ranges_.end(), cells[i],
+                                 [](const Range& r, const Cell& k) { return r.cell < k; });
+      if (it != ranges_.end() && it->cell == cells[i]) f(*it);
     }
   }
   JunctionIndex member(std::size_t position) const { return entries_[position].junction; }

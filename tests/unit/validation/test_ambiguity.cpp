@@ -1,0 +1,139 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "graphs.hpp"
+#include "routegraph/error.hpp"
+#include "routegraph/model/topology.hpp"
+#include "routegraph/validation/ambiguity.hpp"
+
+using namespace testgraphs;
+using routegraph::model::Topology;
+using routegraph::validation::AmbiguityOptions;
+using routegraph::validation::analyse_ambiguity;
+
+namespace {
+// A central corridor L1-R1 with a wing at each end; the right wing is the left one turned by
+// 180 degrees about the centre (its mirror image through the centre point), so every corner
+// sequence on one side has a twin on the other.
+Graph symmetric_wings() {
+  Graph g;
+  g.nodes = {node("L2", -20, 0), node("L1", -10, 0), node("Lu", -10, 8),
+             node("R1", 10, 0),  node("R2", 20, 0),  node("Rd", 10, -8)};
+  g.corridors = {corridor("L2L1", "L2", "L1"), corridor("L1Lu", "L1", "Lu"), corridor("L1R1", "L1", "R1"),
+                 corridor("R1R2", "R1", "R2"), corridor("R1Rd", "R1", "Rd")};
+  return g;
+}
+
+// The same with the right wing bent and shortened: no corner looks like another.
+Graph asymmetric_wings() {
+  Graph g = symmetric_wings();
+  g.find_node("R2")->position = {24, 6};
+  g.find_node("Rd")->position = {14, -4};
+  return g;
+}
+
+// A one-way loop of four corners: corners 0 and 2 look alike (about 155 degrees left, 25 m)
+// but come after corners that differ in length (6.3 m vs 8.2 m): unique after 2 corners.
+Graph one_way_quadrilateral() {
+  Graph g;
+  g.nodes = {node("v0", -12, -2), node("v1", 12, -6), node("v2", 20, -4), node("v3", -6, 0)};
+  for (int i = 0; i < 4; ++i) {
+    const std::string from = "v" + std::to_string(i), to = "v" + std::to_string((i + 1) % 4);
+    Corridor c = corridor(from + to, from, to);
+    c.oneway = true;
+    g.corridors.push_back(c);
+  }
+  return g;
+}
+
+std::vector<int> corners_by_label(const Topology& t, const std::vector<int>& corners, const std::vector<std::string>& labels) {
+  std::vector<int> out;
+  for (const std::string& label : labels)
+    for (std::size_t j = 0; j < t.junction_count(); ++j)
+      if (t.junction_label(static_cast<routegraph::model::JunctionIndex>(j)) == label) out.push_back(corners[j]);
+  return out;
+}
+}  // namespace
+
+TEST(Ambiguity, SymmetricWingsAreNeverUnique) {
+  const Topology t(symmetric_wings());
+  const auto result = analyse_ambiguity(t);
+  ASSERT_EQ(result.junctions, 12u);  // 6 at each of L1 and R1
+  EXPECT_THAT(result.unique_after, testing::ElementsAre(0u, 0u, 0u));
+  for (std::size_t j = 0; j < result.junctions; ++j) {
+    EXPECT_EQ(result.corners_needed[j], 0) << t.junction_label(static_cast<std::uint32_t>(j));
+    EXPECT_GE(result.confusable_with[j], 1u);
+  }
+  EXPECT_EQ(result.crowded, 0u);
+}
+
+TEST(Ambiguity, AsymmetricWingsAreUniqueAfterOneOrTwoCorners) {
+  const Topology t(asymmetric_wings());
+  const auto result = analyse_ambiguity(t);
+  ASSERT_EQ(result.junctions, 12u);
+  EXPECT_EQ(result.unique_after.back(), result.junctions);
+  for (std::size_t j = 0; j < result.junctions; ++j) {
+    EXPECT_GE(result.corners_needed[j], 1);
+    EXPECT_LE(result.corners_needed[j], 2);
+    EXPECT_EQ(result.confusable_with[j], 0u);
+  }
+}
+
+TEST(Ambiguity, PredecessorsSeparateLookalikeCorners) {
+  const Topology t(one_way_quadrilateral());
+  const auto result = analyse_ambiguity(t);
+  ASSERT_EQ(result.junctions, 4u);
+  EXPECT_THAT(result.unique_after, testing::ElementsAre(2u, 4u, 4u));
+  EXPECT_THAT(corners_by_label(t, result.corners_needed, {"v3>v0>v1", "v0>v1>v2", "v1>v2>v3", "v2>v3>v0"}),
+              testing::ElementsAre(2, 1, 2, 1));
+  AmbiguityOptions one_corner;
+  one_corner.max_corners = 1;
+  const auto short_result = analyse_ambiguity(t, one_corner);
+  EXPECT_THAT(short_result.unique_after, testing::ElementsAre(2u));
+  EXPECT_THAT(corners_by_label(t, short_result.confusable_with.size() == 4
+                                      ? std::vector<int>(short_result.confusable_with.begin(),
+                                                         short_result.confusable_with.end())
+                                      : std::vector<int>{},
+                               {"v3>v0>v1", "v0>v1>v2"}),
+              testing::ElementsAre(1, 0));
+}
+
+TEST(Ambiguity, TolerancesDecideWhatMatches) {
+  const Topology t(one_way_quadrilateral());
+  AmbiguityOptions strict;
+  strict.length_tolerance_ratio = 0.05;  // 24.3 m vs 26.3 m no longer match
+  EXPECT_THAT(analyse_ambiguity(t, strict).unique_after, testing::ElementsAre(4u, 4u, 4u));
+  AmbiguityOptions loose;
+  loose.length_tolerance_ratio = 0.5;  // 6.3 m vs 8.2 m match too: never unique
+  EXPECT_THAT(analyse_ambiguity(t, loose).unique_after, testing::ElementsAre(0u, 0u, 0u));
+}
+
+TEST(Ambiguity, CrowdedJunctionsAreCountedAsNotUnique) {
+  const Topology t(one_way_quadrilateral());
+  AmbiguityOptions options;
+  options.max_candidates = 0;  // every junction with any candidate besides itself is crowded
+  const auto result = analyse_ambiguity(t, options);
+  EXPECT_EQ(result.crowded, 4u);  // the two lookalike pairs share signature cells
+  EXPECT_THAT(result.unique_after, testing::ElementsAre(0u, 0u, 0u));
+}
+
+TEST(Ambiguity, RejectsZeroCorners) {
+  AmbiguityOptions options;
+  options.max_corners = 0;
+  EXPECT_THROW(analyse_ambiguity(Topology(symmetric_wings()), options), routegraph::ContractError);
+}
+
+TEST(Ambiguity, ChecksReportJunctionsAndSummary) {
+  const auto list = issues(symmetric_wings(), "ambiguity.*");
+  ASSERT_EQ(list.size(), 13u);
+  EXPECT_EQ(list[0].check_id, "ambiguity.indistinguishable");
+  EXPECT_THAT(list[0].element_id, testing::MatchesRegex("[A-Za-z0-9]+>[A-Za-z0-9]+>[A-Za-z0-9]+"));
+  EXPECT_THAT(list[0].message, testing::HasSubstr("other junction"));
+  EXPECT_EQ(list.back().check_id, "ambiguity.summary");
+  EXPECT_EQ(list.back().element_id, "");
+  EXPECT_EQ(list.back().message, "unique after 1/2/3 corners: 0/0/0 of 12 junctions");
+
+  const auto clean = issues(asymmetric_wings(), "ambiguity.*");
+  ASSERT_EQ(clean.size(), 1u);
+  EXPECT_THAT(clean[0].message, testing::EndsWith("/12/12 of 12 junctions"));
+}
