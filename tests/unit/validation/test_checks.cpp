@@ -290,3 +290,14 @@ TEST(Checks, TJunctionWithoutNodeIsACrossing) {
   ASSERT_EQ(list.size(), 1u);
   EXPECT_EQ(list[0].element_id, "ab,stem");
 }
+
+TEST(Checks, CoincidentNodesOnOneSpotAreReportedBoundedly) {
+  // An importer that lost coordinates puts everything at (0, 0): at most 10 partners per node.
+  Graph g;
+  constexpr std::size_t kNodes = 5000;
+  for (std::size_t i = 0; i < kNodes; ++i) g.nodes.push_back(node("n" + std::to_string(i), 0, 0));
+  const auto list = issues(g, "node.coincident");
+  EXPECT_EQ(list.size(), (kNodes - 10) * 10 + 45);
+  EXPECT_EQ(list.front().element_id, "n0");
+  EXPECT_THAT(list.front().message, HasSubstr("'n1'"));
+}

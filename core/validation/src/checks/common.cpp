@@ -41,9 +41,11 @@ std::optional<std::vector<model::Vec2>> polyline_of(const CheckContext& context,
 }
 
 std::optional<double> geometric_length(const CheckContext& context, const model::Corridor& corridor) {
-  const auto line = polyline_of(context, corridor);
-  if (!line) return std::nullopt;
-  return model::polyline_length(*line);
+  if (corridor.geometry.size() >= 2) return model::polyline_length(corridor.geometry);
+  const auto from = context.topology.find_node(corridor.from);
+  const auto to = context.topology.find_node(corridor.to);
+  if (!from || !to) return std::nullopt;
+  return (context.topology.node_position(*to) - context.topology.node_position(*from)).norm();
 }
 
 std::optional<double> effective_length(const CheckContext& context, const model::Corridor& corridor) {

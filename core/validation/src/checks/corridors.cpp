@@ -102,22 +102,21 @@ void duplicate_parallel(const CheckContext& context) {
   const auto& corridors = context.graph.corridors;
   // Corridors grouped by their unordered pair of end nodes (key length-prefixed, so that the
   // pairs ("ab", "c") and ("a", "bc") differ).
-  std::unordered_map<std::string, std::vector<std::size_t>> by_ends;
+  std::unordered_map<std::string, std::vector<std::pair<std::size_t, double>>> by_ends;  // corridor, length
   for (std::size_t i = 0; i < corridors.size(); ++i) {
     const model::Corridor& corridor = corridors[i];
     const auto length = effective_length(context, corridor);
     if (!length || !positive_finite(*length)) continue;
     const auto& [low, high] = std::minmax(corridor.from, corridor.to);
-    std::vector<std::size_t>& group = by_ends[std::to_string(low.size()) + ":" + low + high];
-    for (std::size_t earlier : group) {
-      const double other = *effective_length(context, corridors[earlier]);
+    auto& group = by_ends[std::to_string(low.size()) + ":" + low + high];
+    for (const auto& [earlier, other] : group) {
       if (std::fabs(other - *length) > ratio * std::max(other, *length)) continue;
       context.report(Severity::warning, corridor.id,
                      "joins '" + low + "' and '" + high + "' like corridor '" + corridors[earlier].id +
                          "', with nearly the same length (" + metres(*length) + " vs " + metres(other) + ")");
       break;  // one report per corridor
     }
-    group.push_back(i);
+    group.emplace_back(i, *length);
   }
 }
 

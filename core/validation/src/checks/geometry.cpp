@@ -30,6 +30,8 @@ void coincident_nodes(const CheckContext& context) {
   // Square cells as large as the distance: a close pair lies in the same or adjacent cells.
   using Cell = std::tuple<std::int64_t, std::int64_t, std::size_t>;  // cell x, cell y, node
   constexpr double kMaxCell = 1e15;  // beyond this the cell index loses meaning
+  // Bounds the output (and time) when an importer put thousands of nodes on one spot.
+  constexpr std::size_t kMaxPartnersReported = 10;
   std::vector<std::optional<Cell>> cell_of(nodes.size());
   std::vector<Cell> cells;
   cells.reserve(nodes.size());
@@ -43,14 +45,18 @@ void coincident_nodes(const CheckContext& context) {
   for (std::size_t i = 0; i < nodes.size(); ++i) {  // node order: issues in element order
     if (!cell_of[i]) continue;
     const std::int64_t cx = std::get<0>(*cell_of[i]), cy = std::get<1>(*cell_of[i]);
+    std::size_t reported = 0;
     for (std::int64_t dx = -1; dx <= 1; ++dx) {
       for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        auto it = std::lower_bound(cells.begin(), cells.end(), Cell{cx + dx, cy + dy, 0});
+        // Partners j > i only (each pair once), members of a cell are sorted by index.
+        auto it = std::upper_bound(cells.begin(), cells.end(), Cell{cx + dx, cy + dy, i});
         for (; it != cells.end() && std::get<0>(*it) == cx + dx && std::get<1>(*it) == cy + dy; ++it) {
+          if (reported == kMaxPartnersReported) break;
           const std::size_t j = std::get<2>(*it);
-          if (j <= i || nodes[i].id == nodes[j].id) continue;  // each pair once; same id: id.duplicate_node
+          if (nodes[i].id == nodes[j].id) continue;  // id.duplicate_node
           const double apart = (nodes[i].position - nodes[j].position).norm();
           if (apart >= distance) continue;
+          ++reported;
           context.report(Severity::warning, nodes[i].id,
                          "nodes '" + nodes[i].id + "' and '" + nodes[j].id + "' are " + format_number(apart) +
                              " m apart (closer than " + format_number(distance) + " m)");
