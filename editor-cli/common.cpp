@@ -71,7 +71,7 @@ int save_edited(const model::Graph& graph, const OutputTarget& target, const Con
     std::vector<validation::Issue> errors;
     std::copy_if(report.issues.begin(), report.issues.end(), std::back_inserter(errors),
                  [](const validation::Issue& i) { return i.severity == validation::Severity::error; });
-    if (!context.quiet) print_issues(std::cout, errors);
+    print_issues(std::cout, errors);  // the reason for the refusal: printed even when quiet
     if (!target.force)
       throw routegraph::Error("not writing " + destination + ": the edited graph has " +
                               counted(report.errors, "error-level issue") + " (--force writes it anyway)");

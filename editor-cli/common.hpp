@@ -74,9 +74,10 @@ void add_edit_arguments(CLI::App& app, OutputTarget& target);
 /// Reads a graph (format by extension). Throws InputError for unreadable or malformed files.
 model::Graph load_graph(const std::string& path);
 
-/// Validates the edited graph and writes it atomically to the target. With error-level issues
-/// and no --force, prints them, leaves the file untouched and throws Error (exit 1). Prints
-/// `summary` and where the graph went unless quiet. Returns kExitOk.
+/// Validates the edited graph and writes it atomically to the target. Error-level issues are
+/// printed (even when quiet); without --force they stop the write: the file stays untouched and
+/// Error is thrown (exit 1). Prints `summary` and where the graph went unless quiet.
+/// Returns kExitOk.
 int save_edited(const model::Graph& graph, const OutputTarget& target, const Context& context,
                 const std::string& summary);
 

@@ -16,6 +16,8 @@ struct AddCorridorOptions {
 };
 
 int run_add_corridor(const AddCorridorOptions& options, const Context& context) {
+  std::vector<model::Vec2> inner;  // parsed first: a bad point is a usage error whatever the graph
+  for (const std::string& point : options.via) inner.push_back(parse_xy(point, "--via"));
   model::Graph graph = load_graph(options.target.graph);
   model::Corridor corridor;
   corridor.id = options.id;
@@ -25,14 +27,12 @@ int run_add_corridor(const AddCorridorOptions& options, const Context& context) 
   corridor.measured_length = options.length;
   corridor.oneway = options.oneway;
   corridor.name = options.name;
-  if (!options.via.empty()) {
-    const model::Node* from = graph.find_node(options.from);
-    const model::Node* to = graph.find_node(options.to);
-    if (from && to) {  // else add_corridor refuses below, naming the missing node
-      corridor.geometry.push_back(from->position);
-      for (const std::string& point : options.via) corridor.geometry.push_back(parse_xy(point, "--via"));
-      corridor.geometry.push_back(to->position);
-    }
+  const model::Node* from = graph.find_node(options.from);
+  const model::Node* to = graph.find_node(options.to);
+  if (!inner.empty() && from && to) {  // missing nodes: add_corridor refuses below, naming them
+    corridor.geometry.push_back(from->position);
+    corridor.geometry.insert(corridor.geometry.end(), inner.begin(), inner.end());
+    corridor.geometry.push_back(to->position);
   }
   const std::string id = model::add_corridor(graph, std::move(corridor));
   return save_edited(graph, options.target, context, "added corridor " + id);
