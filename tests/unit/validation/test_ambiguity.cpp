@@ -46,11 +46,13 @@ Graph one_way_quadrilateral() {
   return g;
 }
 
-std::vector<int> corners_by_label(const Topology& t, const std::vector<int>& corners, const std::vector<std::string>& labels) {
-  std::vector<int> out;
+// Per-junction values picked out by junction label, in the order of `labels`.
+template <typename T>
+std::vector<T> by_label(const Topology& t, const std::vector<T>& values, const std::vector<std::string>& labels) {
+  std::vector<T> out;
   for (const std::string& label : labels)
     for (std::size_t j = 0; j < t.junction_count(); ++j)
-      if (t.junction_label(static_cast<routegraph::model::JunctionIndex>(j)) == label) out.push_back(corners[j]);
+      if (t.junction_label(static_cast<routegraph::model::JunctionIndex>(j)) == label) out.push_back(values[j]);
   return out;
 }
 }  // namespace
@@ -84,18 +86,13 @@ TEST(Ambiguity, PredecessorsSeparateLookalikeCorners) {
   const auto result = analyse_ambiguity(t);
   ASSERT_EQ(result.junctions, 4u);
   EXPECT_THAT(result.unique_after, testing::ElementsAre(2u, 4u, 4u));
-  EXPECT_THAT(corners_by_label(t, result.corners_needed, {"v3>v0>v1", "v0>v1>v2", "v1>v2>v3", "v2>v3>v0"}),
+  EXPECT_THAT(by_label(t, result.corners_needed, {"v3>v0>v1", "v0>v1>v2", "v1>v2>v3", "v2>v3>v0"}),
               testing::ElementsAre(2, 1, 2, 1));
   AmbiguityOptions one_corner;
   one_corner.max_corners = 1;
   const auto short_result = analyse_ambiguity(t, one_corner);
   EXPECT_THAT(short_result.unique_after, testing::ElementsAre(2u));
-  EXPECT_THAT(corners_by_label(t, short_result.confusable_with.size() == 4
-                                      ? std::vector<int>(short_result.confusable_with.begin(),
-                                                         short_result.confusable_with.end())
-                                      : std::vector<int>{},
-                               {"v3>v0>v1", "v0>v1>v2"}),
-              testing::ElementsAre(1, 0));
+  EXPECT_THAT(by_label(t, short_result.confusable_with, {"v3>v0>v1", "v0>v1>v2"}), testing::ElementsAre(1u, 0u));
 }
 
 TEST(Ambiguity, TolerancesDecideWhatMatches) {
