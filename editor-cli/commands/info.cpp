@@ -24,7 +24,9 @@ std::size_t weak_components(const model::Topology& topology) {
   std::size_t components = topology.node_count();
   for (const model::DirectedCorridor& c : topology.corridors()) {
     const std::size_t a = root(c.from), b = root(c.to);
-    if (a != b) parent[a] = b, --components;
+    if (a == b) continue;
+    parent[a] = b;
+    --components;
   }
   return components;
 }

@@ -71,7 +71,10 @@ PolylineCut cut_polyline(const std::vector<Vec2>& polyline, double distance) {
     }
     walked += segment;
   }
-  if (i == polyline.size()) i = polyline.size() - 1, cut.point = polyline.back();  // rounding
+  if (i == polyline.size()) {  // rounding put the cut past the last vertex: cut at the end
+    i = polyline.size() - 1;
+    cut.point = polyline.back();
+  }
   cut.first.assign(polyline.begin(), polyline.begin() + static_cast<std::ptrdiff_t>(i));
   if (cut.first.back() != cut.point) cut.first.push_back(cut.point);
   cut.second.push_back(cut.point);
