@@ -1,6 +1,7 @@
 # One GoogleTest executable per module: tests/unit/<module>/test_*.cpp
 function(rg_module_tests module)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_fixture.cpp)
   if(sources)
     rg_add_unit_test(test_${module} SOURCES ${sources} DEPS ${ARGN})
   endif()
@@ -13,4 +14,5 @@ rg_module_tests(io routegraph::io routegraph::geo)
 rg_module_tests(validation routegraph::validation routegraph::io)
 rg_module_tests(graphs routegraph::io routegraph::validation routegraph::model)
 rg_module_tests(drives routegraph::drives)
-rg_module_tests(localization routegraph::localization routegraph::drives)
+rg_module_tests(localization routegraph::localization routegraph::drives routegraph::simulation routegraph::io)
+rg_module_tests(simulation routegraph::simulation routegraph::io)

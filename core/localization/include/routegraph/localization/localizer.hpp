@@ -1,0 +1,145 @@
+#pragma once
+// RouteLoc: absolute self-localization in a route graph from odometry and two side ranges
+// (Lankenau, Röfer, Krieg-Brückner, ICRA 2002, section IV). See docs/localization.md for the
+// method, every parameter, and where this implementation deviates from the paper and why.
+//
+// Streaming use: feed samples in time order with add(); query estimate() / alternatives()
+// at any time. Frames: samples are in the robot's odometry frame; estimates are on the
+// graph (directed corridor + offset) and in the graph's local metric frame.
+#include <cmath>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "routegraph/drives/drive.hpp"
+#include "routegraph/localization/generalizer.hpp"
+#include "routegraph/model/topology.hpp"
+
+namespace routegraph::localization {
+
+/// s(x) = 1 / (1 + exp((x - centre) / slope)): close to 1 for small deviations x, falling
+/// smoothly through 0.5 at `centre`, never exactly 0.
+struct Sigmoid {
+  double centre = 1.0;
+  double slope = 0.1;
+  double operator()(double x) const { return 1.0 / (1.0 + std::exp((x - centre) / slope)); }
+};
+
+struct LocalizerOptions {
+  GeneralizerOptions generalizer;
+  /// On delta d = max(0, |d - l| - length_slack_m) / l (relative length error of a corridor).
+  Sigmoid length{0.30, 0.06};
+  /// Metres subtracted from |d - l| first: where the generalizer places a corner is uncertain by
+  /// about a corridor's width, which matters on 3 m corridors and not on 100 m ones.
+  double length_slack_m = 2.0;
+  /// On delta alpha in degrees (turn angle of the corner vs the junction's).
+  Sigmoid angle{40.0, 7.0};
+  /// Metres a hypothesis may overshoot its corridor's end before it is punished: a corner is
+  /// only known once the generalizer has seen a stretch of the next segment.
+  double corner_delay_m = 5.0;
+  /// On the metres a hypothesis is beyond its corridor's end (after the allowances above): a
+  /// robot cannot be there, it must have passed the junction.
+  Sigmoid overshoot{3.0, 1.0};
+  /// Degrees: junctions this close to straight on can be passed without a detected corner
+  /// (the paper's "missed junction").
+  double straight_tolerance_deg = 60.0;
+  /// Factor per junction passed without a corner.
+  double missed_junction_factor = 0.9;
+  /// Factor for "this corner does not exist" (the paper's phantom detection).
+  double phantom_factor = 0.1;
+  /// Metres: corridors shorter than this may be driven through inside one detected corner
+  /// (chamfered corners, jogs), and two corners this close may be one junction (wide turns).
+  double short_corridor_m = 6.0;
+  /// Junctions joined into one detected corner at most.
+  int max_chain = 3;
+  /// Share of the belief kept uniform over all junctions, so that the belief can move when
+  /// the robot is carried elsewhere (kidnapped robot) and nothing is ever exactly zero.
+  double background_mass = 1e-3;
+  /// Per corner, the uniform background explains a corner this well (keeps it from growing
+  /// against hypotheses that keep matching).
+  double background_factor = 0.1;
+  /// Hypotheses below this fraction of the best one are dropped (cost after convergence).
+  double prune_ratio = 1e-5;
+  /// Confidence at or above which an estimate counts as localized.
+  double confident = 0.5;
+  /// Metres: hypotheses on the same corridor within this distance add up in the confidence.
+  double same_place_m = 5.0;
+};
+
+/// Where the robot is believed to be.
+struct Estimate {
+  model::DirectedIndex corridor = model::kNone;  ///< directed corridor
+  model::JunctionIndex junction = model::kNone;  ///< how it was entered
+  double offset = 0.0;       ///< metres from the corridor's start, clamped to [0, length]
+  bool offset_known = true;  ///< false: the corridor is believed but not where on it
+  model::Vec2 position{0.0, 0.0};  ///< metres, graph's local frame
+  double confidence = 0.0;   ///< [0, 1]: share of the belief at this place
+};
+
+class RouteLocalizer {
+ public:
+  /// The topology must outlive the localizer. Throws ContractError on invalid options or a
+  /// topology without junctions.
+  explicit RouteLocalizer(const model::Topology& topology, const LocalizerOptions& options = {});
+
+  /// Feeds the next odometry sample (time order). Cost: the generalizer's (constant) plus, when
+  /// a corner is confirmed, one propagation, linear in the number of junctions.
+  void add(const drives::Sample& sample);
+
+  /// Best estimate now; nullopt before the first corner gives the belief any shape.
+  std::optional<Estimate> estimate() const;
+  /// Up to k estimates on distinct corridors, best first.
+  std::vector<Estimate> alternatives(std::size_t k) const;
+  /// Back to the uniform belief (global localization).
+  void reset();
+
+  const RouteGeneralizer& generalizer() const { return generalizer_; }
+  /// Corners taken into the belief so far.
+  std::size_t corners_used() const { return committed_; }
+  /// Explicit hypotheses in the last committed belief (the rest is the uniform background).
+  std::size_t active_hypotheses() const { return last_.active.size(); }
+  const LocalizerOptions& options() const { return options_; }
+
+  struct Hypothesis {
+    model::JunctionIndex junction = 0;
+    double weight = 0.0;
+    double entry = 0.0;        ///< metres: offset on junction.out where the segment began
+    bool entry_known = true;
+  };
+  struct Belief {
+    std::vector<Hypothesis> active;
+    double background = 0.0;   ///< weight of every junction not in `active`
+  };
+
+ private:
+  struct Step {  // what a corner tells: its turn and the straight length driven before it
+    double angle_deg;
+    double before_m;
+  };
+  class Collector;
+  Belief step(const Belief& last, const Belief* previous, const Step& corner, const Step* previous_corner) const;
+  void propagate(const Belief& from, const Step& corner, double new_entry, Collector& out) const;
+  template <typename Emit>
+  void walk(model::JunctionIndex j, double offset, double weight, bool known, double slack, int depth,
+            const Emit& emit) const;
+  double length_fit(double offset, double length) const;
+  double undershoot_fit(double offset, double length) const;
+  double overshoot_fit(double offset, double length, double allowance) const;
+  void normalise(Belief& belief) const;
+  void commit_confirmed_corners();
+  const Belief& tentative() const;
+  struct Weighted { Estimate estimate; double weight; };
+  std::vector<Weighted> place_hypotheses() const;
+
+  const model::Topology& topology_;
+  LocalizerOptions options_;
+  RouteGeneralizer generalizer_;
+  std::size_t committed_ = 0;  // confirmed corners taken into the belief
+  Belief last_, previous_;     // beliefs after the last two of them
+  mutable std::vector<std::uint32_t> scratch_;
+  mutable Belief tentative_;
+  mutable std::size_t tentative_corners_ = static_cast<std::size_t>(-1);
+  mutable double tentative_angle_ = 0.0;
+};
+
+}  // namespace routegraph::localization

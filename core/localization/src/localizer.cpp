@@ -1,0 +1,289 @@
+#include "routegraph/localization/localizer.hpp"
+
+#include <algorithm>
+#include <numbers>
+
+#include "routegraph/error.hpp"
+
+namespace routegraph::localization {
+namespace {
+
+using model::JunctionIndex;
+using model::kNone;
+
+double angle_difference_deg(double a, double b) {
+  return std::abs(model::wrap_angle((a - b) * std::numbers::pi / 180.0)) * 180.0 / std::numbers::pi;
+}
+
+double wrap_deg(double a) { return model::wrap_angle(a * std::numbers::pi / 180.0) * 180.0 / std::numbers::pi; }
+
+}  // namespace
+
+// Collects candidate hypotheses, keeping per junction the one with the largest weight (the
+// paper's history h: the maximum over the predecessors). `slot` is a per-junction scratch
+// array of kNone that is restored on finish().
+class RouteLocalizer::Collector {
+ public:
+  explicit Collector(std::vector<std::uint32_t>& slot) : slot_(slot) {}
+  void offer(JunctionIndex j, double weight, double entry, bool entry_known) {
+    if (!(weight > 0.0)) return;
+    std::uint32_t& s = slot_[j];
+    if (s == kNone) {
+      s = static_cast<std::uint32_t>(items_.size());
+      items_.push_back({j, weight, entry, entry_known});
+    } else if (weight > items_[s].weight) {
+      items_[s] = {j, weight, entry, entry_known};
+    }
+  }
+  RouteLocalizer::Belief finish(double background) {
+    for (const auto& h : items_) slot_[h.junction] = kNone;
+    return {std::move(items_), background};
+  }
+
+ private:
+  std::vector<std::uint32_t>& slot_;
+  std::vector<RouteLocalizer::Hypothesis> items_;
+};
+
+RouteLocalizer::RouteLocalizer(const model::Topology& topology, const LocalizerOptions& options)
+    : topology_(topology), options_(options), generalizer_(options.generalizer) {
+  if (topology.junction_count() == 0) throw ContractError("the route graph has no junctions to localize against");
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(options.length.slope) || !positive(options.angle.slope) || !positive(options.short_corridor_m) ||
+      !(options.background_mass > 0.0 && options.background_mass < 1.0) || options.max_chain < 1 ||
+      !(options.prune_ratio >= 0.0 && options.prune_ratio < 1.0) || !(options.phantom_factor > 0.0) ||
+      !(options.missed_junction_factor > 0.0) || !(options.background_factor > 0.0))
+    throw ContractError("localizer options out of range (see localizer.hpp)");
+  scratch_.assign(topology.junctions().size(), kNone);
+  reset();
+}
+
+void RouteLocalizer::reset() {
+  generalizer_ = RouteGeneralizer(options_.generalizer);
+  committed_ = 0;
+  last_ = Belief{{}, 1.0 / static_cast<double>(topology_.junctions().size())};
+  previous_ = last_;
+  tentative_corners_ = static_cast<std::size_t>(-1);
+}
+
+void RouteLocalizer::add(const drives::Sample& sample) {
+  if (generalizer_.add(sample) > 0) commit_confirmed_corners();
+}
+
+void RouteLocalizer::commit_confirmed_corners() {
+  const auto& corners = generalizer_.corners();
+  for (; committed_ < corners.size(); ++committed_) {
+    const std::size_t i = committed_;
+    if (i == 0) continue;  // C_1 starts the drive: its angle is "don't care", the belief stays uniform
+    const Step corner{corners[i].angle_deg, corners[i - 1].length_m};
+    const bool has_previous = i >= 2;
+    const Step previous_corner{corners[i - 1].angle_deg, has_previous ? corners[i - 2].length_m : 0.0};
+    Belief next = step(last_, has_previous ? &previous_ : nullptr, corner, has_previous ? &previous_corner : nullptr);
+    previous_ = std::move(last_);
+    last_ = std::move(next);
+  }
+  tentative_corners_ = static_cast<std::size_t>(-1);
+}
+
+RouteLocalizer::Belief RouteLocalizer::step(const Belief& last, const Belief* previous, const Step& corner,
+                                            const Step* previous_corner) const {
+  Collector collector(scratch_);
+  propagate(last, corner, 0.0, collector);
+  // One junction seen as two corners (a wide, rounded turn): the two corners together,
+  // applied to the belief before the first of them.
+  if (previous && previous_corner && corner.before_m < options_.short_corridor_m) {
+    const Step merged{wrap_deg(previous_corner->angle_deg + corner.angle_deg), previous_corner->before_m};
+    propagate(*previous, merged, corner.before_m / 2.0, collector);
+  }
+  Belief result = collector.finish(last.background * options_.background_factor);
+  normalise(result);
+  return result;
+}
+
+double RouteLocalizer::length_fit(double offset, double length) const {
+  const double excess = std::max(0.0, std::abs(offset - length) - options_.length_slack_m);
+  return options_.length(excess / std::max(length, 1.0));
+}
+
+double RouteLocalizer::undershoot_fit(double offset, double length) const {
+  return offset <= length + options_.length_slack_m ? 1.0 : length_fit(offset, length);
+}
+
+double RouteLocalizer::overshoot_fit(double offset, double length, double allowance) const {
+  const double beyond = offset - length - allowance;
+  return beyond <= 0.0 ? 1.0 : options_.overshoot(beyond);
+}
+
+template <typename Emit>
+void RouteLocalizer::walk(JunctionIndex j, double offset, double weight, bool known, double slack, int depth,
+                          const Emit& emit) const {
+  emit(j, offset, weight, known);
+  if (!known || depth <= 0) return;
+  const model::Junction& junction = topology_.junction(j);
+  const double length = topology_.corridor(junction.out).length;
+  if (offset <= length + slack) return;
+  // Driven past the corridor's end without a corner: straight on through the next junction
+  // (the paper's "missed junction"), carrying the offset across.
+  for (JunctionIndex k : topology_.junctions_out_of(junction.out)) {
+    const model::Junction& next = topology_.junction(k);
+    if (next.turn || std::abs(next.angle_deg) > options_.straight_tolerance_deg) continue;
+    const double w = weight * options_.missed_junction_factor * options_.angle(std::abs(next.angle_deg));
+    walk(k, offset - length, w, true, slack, depth - 1, emit);
+  }
+}
+
+void RouteLocalizer::propagate(const Belief& from, const Step& corner, double new_entry, Collector& out) const {
+  constexpr int kMaxPassed = 64;
+  const double alpha = corner.angle_deg;
+  const auto transitions = [&](JunctionIndex j, double offset, double weight, bool known) {
+    const model::Junction& junction = topology_.junction(j);
+    const model::DirectedIndex corridor = junction.out;
+    const double length = topology_.corridor(corridor).length;
+    const double fit = known ? length_fit(offset, length) : undershoot_fit(offset, length);
+    // Correct detection: the corner is the junction at the corridor's end, or a chain of up to
+    // max_chain junctions joined by short corridors (chamfered corners, jogs).
+    struct Link { model::DirectedIndex corridor; double angle; double passed; int depth; };
+    Link stack[16];
+    int top = 0;
+    stack[top++] = {corridor, 0.0, 0.0, 1};
+    while (top > 0) {
+      const Link link = stack[--top];
+      for (JunctionIndex k : topology_.junctions_out_of(link.corridor)) {
+        const model::Junction& next = topology_.junction(k);
+        if (next.turn) continue;
+        const double turned = wrap_deg(link.angle + next.angle_deg);
+        out.offer(k, weight * fit * options_.angle(angle_difference_deg(alpha, turned)), new_entry - link.passed / 2.0,
+                  true);
+        const double next_length = topology_.corridor(next.out).length;
+        if (link.depth < options_.max_chain && next_length < options_.short_corridor_m && top < 16)
+          stack[top++] = {next.out, turned, link.passed + next_length, link.depth + 1};
+      }
+    }
+    // Turn within the corridor: into its reverse where the robot turned (undershooting accepted).
+    if (auto turn = topology_.turn_junction_of(corridor)) {
+      const double w = weight * overshoot_fit(offset, length, options_.length_slack_m) *
+                       options_.angle(angle_difference_deg(alpha, 180.0));
+      out.offer(*turn, w, known ? std::clamp(length - offset, 0.0, length) + new_entry : 0.0, known);
+    }
+    // Phantom detection: no such corner, the robot is still in the same corridor.
+    out.offer(j, weight * options_.phantom_factor * overshoot_fit(offset, length, options_.length_slack_m), offset,
+              known);
+  };
+  for (const Hypothesis& h : from.active)
+    walk(h.junction, h.entry + corner.before_m, h.weight, h.entry_known, options_.length_slack_m, kMaxPassed,
+         transitions);
+
+  // The uniform background: the robot may have been anywhere before this corner.
+  if (from.background > 0.0) {
+    const auto junctions = topology_.junctions();
+    for (JunctionIndex k = 0; k < junctions.size(); ++k) {
+      const model::Junction& junction = junctions[k];
+      const double incoming = topology_.corridor(junction.in).length;
+      const double turned = junction.turn ? 180.0 : junction.angle_deg;
+      const double w = from.background * undershoot_fit(corner.before_m, incoming) *
+                       options_.angle(angle_difference_deg(alpha, turned));
+      out.offer(k, w, junction.turn ? 0.0 : new_entry, !junction.turn);
+    }
+  }
+}
+
+void RouteLocalizer::normalise(Belief& belief) const {
+  const double n = static_cast<double>(topology_.junctions().size());
+  double active = 0.0;
+  for (const Hypothesis& h : belief.active) active += h.weight;
+  const double total = active + belief.background * n;
+  if (!(total > 0.0) || !std::isfinite(total)) {  // nothing explains the drive: start over
+    belief = Belief{{}, 1.0 / n};
+    return;
+  }
+  for (Hypothesis& h : belief.active) h.weight /= total;
+  belief.background /= total;
+  active /= total;
+  if (belief.background * n < options_.background_mass) {
+    belief.background = options_.background_mass / n;
+    if (active > 0.0)
+      for (Hypothesis& h : belief.active) h.weight *= (1.0 - options_.background_mass) / active;
+  }
+  double best = 0.0;
+  for (const Hypothesis& h : belief.active) best = std::max(best, h.weight);
+  const double floor = std::max(best * options_.prune_ratio, belief.background);
+  std::erase_if(belief.active, [&](const Hypothesis& h) { return h.weight <= floor; });
+}
+
+const RouteLocalizer::Belief& RouteLocalizer::tentative() const {
+  const auto current = generalizer_.current();
+  const auto& corners = generalizer_.corners();
+  if (!current || current->first || corners.empty()) return last_;
+  // The volatile last corner, as if it were final; cached while its angle stays within a degree.
+  const double angle = current->angle_deg;
+  if (tentative_corners_ == committed_ && std::abs(angle - tentative_angle_) < 1.0) return tentative_;
+  const Step corner{angle, corners.back().length_m};
+  const bool has_previous = corners.size() >= 2;
+  const Step previous_corner{corners.back().angle_deg, has_previous ? corners[corners.size() - 2].length_m : 0.0};
+  tentative_ = step(last_, has_previous ? &previous_ : nullptr, corner, has_previous ? &previous_corner : nullptr);
+  tentative_corners_ = committed_;
+  tentative_angle_ = angle;
+  return tentative_;
+}
+
+std::vector<RouteLocalizer::Weighted> RouteLocalizer::place_hypotheses() const {
+  const Belief& belief = tentative();
+  const auto current = generalizer_.current();
+  const double driven = current && !current->first ? current->length_m : 0.0;
+  std::vector<Weighted> places;
+  places.reserve(belief.active.size());
+  const auto place = [&](JunctionIndex j, double offset, double weight, bool known) {
+    const model::Junction& junction = topology_.junction(j);
+    const double length = topology_.corridor(junction.out).length;
+    // Overshooting the end by less than the corner delay is not punished: the corner that
+    // will explain it may not be detected yet.
+    if (known) weight *= overshoot_fit(offset, length, options_.corner_delay_m);
+    Estimate e;
+    e.corridor = junction.out;
+    e.junction = j;
+    e.offset_known = known;
+    e.offset = std::clamp(known ? offset : driven, 0.0, length);
+    e.position = topology_.point_at(junction.out, e.offset);
+    places.push_back({e, weight});
+  };
+  for (const Hypothesis& h : belief.active)
+    walk(h.junction, h.entry + driven, h.weight, h.entry_known, options_.corner_delay_m, 64, place);
+  std::sort(places.begin(), places.end(), [](const Weighted& a, const Weighted& b) { return a.weight > b.weight; });
+  double total = belief.background * static_cast<double>(topology_.junctions().size());
+  for (const Weighted& w : places) total += w.weight;
+  for (Weighted& w : places) w.estimate.confidence = total > 0.0 ? w.weight / total : 0.0;
+  return places;
+}
+
+std::vector<Estimate> RouteLocalizer::alternatives(std::size_t k) const {
+  std::vector<Estimate> result;
+  if (k == 0 || committed_ < 2) return result;
+  const std::vector<Weighted> places = place_hypotheses();
+  std::vector<bool> taken(places.size(), false);
+  for (std::size_t i = 0; i < places.size() && result.size() < k; ++i) {
+    if (taken[i]) continue;
+    Estimate best = places[i].estimate;
+    double confidence = 0.0;
+    for (std::size_t m = i; m < places.size(); ++m) {
+      const Estimate& other = places[m].estimate;
+      if (taken[m] || other.corridor != best.corridor) continue;
+      if (best.offset_known != other.offset_known) continue;
+      if (best.offset_known && std::abs(other.offset - best.offset) > options_.same_place_m) continue;
+      taken[m] = true;
+      confidence += other.confidence;
+    }
+    best.confidence = std::min(1.0, confidence);
+    result.push_back(best);
+  }
+  std::stable_sort(result.begin(), result.end(),
+                   [](const Estimate& a, const Estimate& b) { return a.confidence > b.confidence; });
+  return result;
+}
+
+std::optional<Estimate> RouteLocalizer::estimate() const {
+  auto best = alternatives(1);
+  if (best.empty()) return std::nullopt;
+  return best.front();
+}
+
+}  // namespace routegraph::localization

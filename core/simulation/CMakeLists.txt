@@ -1,0 +1,3 @@
+rg_add_module(simulation
+  SOURCES src/simulate.cpp
+  PUBLIC_DEPS routegraph::drives routegraph::model)
