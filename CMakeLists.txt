@@ -34,6 +34,10 @@ find_package(CLI11 REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(ZLIB REQUIRED)
 
+if(ROUTEGRAPH_BUILD_TESTS)
+  enable_testing()  # before docs/examples, which registers its programs as tests
+endif()
+
 add_subdirectory(core)
 add_subdirectory(importers)
 add_subdirectory(editor-cli)
@@ -42,7 +46,6 @@ if(ROUTEGRAPH_BUILD_EXAMPLES)
   add_subdirectory(docs/examples)
 endif()
 if(ROUTEGRAPH_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(ROUTEGRAPH_BUILD_BENCH)
