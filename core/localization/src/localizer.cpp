@@ -109,6 +109,10 @@ double RouteLocalizer::undershoot_fit(double offset, double length) const {
   return offset <= length + options_.length_slack_m ? 1.0 : length_fit(offset, length);
 }
 
+double RouteLocalizer::corner_delay() const {
+  return std::max(options_.corner_delay_min_m, options_.corner_delay_per_half_width * generalizer_.half_width());
+}
+
 double RouteLocalizer::overshoot_fit(double offset, double length, double allowance) const {
   const double beyond = offset - length - allowance;
   return beyond <= 0.0 ? 1.0 : options_.overshoot(beyond);
@@ -230,6 +234,7 @@ std::vector<RouteLocalizer::Weighted> RouteLocalizer::place_hypotheses() const {
   const Belief& belief = tentative();
   const auto current = generalizer_.current();
   const double driven = current && !current->first ? current->length_m : 0.0;
+  const double delay = corner_delay();
   std::vector<Weighted> places;
   places.reserve(belief.active.size());
   const auto place = [&](JunctionIndex j, double offset, double weight, bool known) {
@@ -237,7 +242,7 @@ std::vector<RouteLocalizer::Weighted> RouteLocalizer::place_hypotheses() const {
     const double length = topology_.corridor(junction.out).length;
     // Overshooting the end by less than the corner delay is not punished: the corner that
     // will explain it may not be detected yet.
-    if (known) weight *= overshoot_fit(offset, length, options_.corner_delay_m);
+    if (known) weight *= overshoot_fit(offset, length, delay);
     Estimate e;
     e.corridor = junction.out;
     e.junction = j;
@@ -247,7 +252,7 @@ std::vector<RouteLocalizer::Weighted> RouteLocalizer::place_hypotheses() const {
     places.push_back({e, weight});
   };
   for (const Hypothesis& h : belief.active)
-    walk(h.junction, h.entry + driven, h.weight, h.entry_known, options_.corner_delay_m, 64, place);
+    walk(h.junction, h.entry + driven, h.weight, h.entry_known, delay, 64, place);
   std::sort(places.begin(), places.end(), [](const Weighted& a, const Weighted& b) { return a.weight > b.weight; });
   double total = belief.background * static_cast<double>(topology_.junctions().size());
   for (const Weighted& w : places) total += w.weight;

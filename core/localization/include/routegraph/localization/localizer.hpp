@@ -34,9 +34,12 @@ struct LocalizerOptions {
   double length_slack_m = 2.0;
   /// On delta alpha in degrees (turn angle of the corner vs the junction's).
   Sigmoid angle{40.0, 7.0};
-  /// Metres a hypothesis may overshoot its corridor's end before it is punished: a corner is
-  /// only known once the generalizer has seen a stretch of the next segment.
-  double corner_delay_m = 5.0;
+  /// How far a hypothesis may overshoot its corridor's end before it is punished: a corner is
+  /// only known once the generalizer has seen a stretch of the next segment, which takes about
+  /// a multiple of its acceptance half-width w. Allowance = max(corner_delay_min_m,
+  /// corner_delay_per_half_width * w), metres.
+  double corner_delay_min_m = 2.0;
+  double corner_delay_per_half_width = 2.5;
   /// On the metres a hypothesis is beyond its corridor's end (after the allowances above): a
   /// robot cannot be there, it must have passed the junction.
   Sigmoid overshoot{3.0, 1.0};
@@ -125,6 +128,7 @@ class RouteLocalizer {
   double length_fit(double offset, double length) const;
   double undershoot_fit(double offset, double length) const;
   double overshoot_fit(double offset, double length, double allowance) const;
+  double corner_delay() const;
   void normalise(Belief& belief) const;
   void commit_confirmed_corners();
   const Belief& tentative() const;
