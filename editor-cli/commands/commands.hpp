@@ -21,5 +21,8 @@ Registration register_rename(CLI::App& app, const Context& context);
 Registration register_set(CLI::App& app, const Context& context);
 Registration register_split(CLI::App& app, const Context& context);
 Registration register_merge_nodes(CLI::App& app, const Context& context);
+// localization
+Registration register_localize(CLI::App& app, const Context& context);
+Registration register_simulate(CLI::App& app, const Context& context);
 
 }  // namespace routegraph::cli

@@ -131,7 +131,7 @@ if [[ -f $IN/expected-files ]]; then
   done < <(lines_of "$IN/expected-files")
 fi
 if [[ -f $IN/check ]]; then
-  bash "$IN/check" || fail "check script failed"
+  bash -e "$IN/check" || fail "check script failed"  # -e: every line of a check counts
 fi
 
 if [[ $failures -gt 0 ]]; then

@@ -2,7 +2,9 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <numbers>
 #include <ostream>
 
 #include "routegraph/error.hpp"
@@ -59,6 +61,46 @@ void write_csv(const Drive& drive, const std::filesystem::path& path) {
   write_csv(drive, out);
   out.flush();
   if (!out) throw Error("write_csv: cannot write " + path.string());
+}
+
+}  // namespace routegraph::drives
+
+namespace routegraph::drives {
+
+void write_carmen(const Drive& drive, std::ostream& out, int beams, double max_range_m) {
+  if (beams < 3 || beams % 2 == 0) throw ContractError("write_carmen: beams must be odd and at least 3");
+  if (!(max_range_m > 0.0)) throw ContractError("write_carmen: max_range_m must be positive");
+  out << "# CARMEN log written by routegraph from " << drive.source << "\n";
+  out << "PARAM robot_front_laser_max ";
+  put_number(out, max_range_m);
+  out << " nohost 0\n";
+  char range[32];
+  for (const Sample& s : drive.samples) {
+    out << "FLASER " << beams;
+    for (int b = 0; b < beams; ++b) {
+      // Angle from -90 (right) to +90 degrees (left); walls parallel to the heading.
+      const double angle = -std::numbers::pi / 2.0 + std::numbers::pi * b / (beams - 1);
+      const std::optional<double>& side = angle < 0.0 ? s.right : s.left;
+      double r = max_range_m;
+      if (side && std::abs(std::sin(angle)) > 1e-9) r = std::min(max_range_m, *side / std::abs(std::sin(angle)));
+      std::snprintf(range, sizeof range, " %.3f", r);
+      out << range;
+    }
+    for (int twice = 0; twice < 2; ++twice) {
+      out << ' ';
+      put_number(out, s.x);
+      out << ' ';
+      put_number(out, s.y);
+      out << ' ';
+      put_number(out, s.theta);
+    }
+    out << ' ';
+    put_number(out, s.t);
+    out << " routegraph ";
+    put_number(out, s.t);
+    out << '\n';
+  }
+  if (!out) throw Error("write_carmen: cannot write the drive " + drive.source);
 }
 
 }  // namespace routegraph::drives

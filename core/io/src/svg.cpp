@@ -186,6 +186,34 @@ void write_scale_bar(std::string& out, const Canvas& canvas) {
   out += "  </g>\n";
 }
 
+void write_overlays(std::string& out, const Canvas& canvas, const SvgOptions& options) {
+  double legend_y = 18.0;
+  for (const SvgOverlay& overlay : options.overlays) {
+    out += "  <g id=\"" + detail::xml_escape(overlay.id) + "\" fill=\"none\" stroke=\"" +
+           detail::xml_escape(overlay.stroke) + "\" stroke-width=\"" + px(overlay.stroke_px) +
+           "\" stroke-linejoin=\"round\" stroke-linecap=\"round\">\n";
+    if (!overlay.title.empty()) out += "    <title>" + detail::xml_escape(overlay.title) + "</title>\n";
+    std::vector<Vec2> run;
+    const auto flush = [&] {
+      if (run.size() >= 2) out += "    <polyline points=\"" + points_attribute(canvas, run) + "\"/>\n";
+      run.clear();
+    };
+    for (const Vec2& p : overlay.points) {
+      if (finite(p)) run.push_back(p);
+      else flush();
+    }
+    flush();
+    out += "  </g>\n";
+    if (!overlay.title.empty()) {  // legend, top left
+      out += "  <g font-family=\"sans-serif\" font-size=\"12\">\n    <line x1=\"10\" y1=\"" + px(legend_y - 4) +
+             "\" x2=\"34\" y2=\"" + px(legend_y - 4) + "\" stroke=\"" + detail::xml_escape(overlay.stroke) +
+             "\" stroke-width=\"" + px(overlay.stroke_px) + "\"/>\n    <text x=\"40\" y=\"" + px(legend_y) + "\">" +
+             detail::xml_escape(overlay.title) + "</text>\n  </g>\n";
+      legend_y += 16.0;
+    }
+  }
+}
+
 }  // namespace
 
 std::string write_svg(const model::Graph& graph, const SvgOptions& options) {
@@ -207,6 +235,7 @@ std::string write_svg(const model::Graph& graph, const SvgOptions& options) {
   write_corridors(out, graph, canvas, options);
   write_nodes(out, graph, canvas, options);
   if (options.junction_angles) write_junction_angles(out, graph, canvas);
+  write_overlays(out, canvas, options);
   write_scale_bar(out, canvas);
   out += "</svg>\n";
   return out;

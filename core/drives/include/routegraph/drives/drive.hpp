@@ -68,4 +68,11 @@ double path_length(std::span<const Sample> samples);
 void write_csv(const Drive& drive, std::ostream& out);
 void write_csv(const Drive& drive, const std::filesystem::path& path);
 
+/// Writes a CARMEN log that read_drive reads back to the same poses and side ranges:
+/// a `PARAM robot_front_laser_max` line, then per sample one `FLASER` line with `beams` beams
+/// spanning -90..+90 degrees (beam 0 = right side, the last = left side; beams in between see
+/// the side walls, max_range_m where there is no return) whose laser and odometry poses are the
+/// sample's pose. Host name "routegraph". beams >= 3 and odd; throws ContractError otherwise.
+void write_carmen(const Drive& drive, std::ostream& out, int beams = 181, double max_range_m = 50.0);
+
 }  // namespace routegraph::drives

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "routegraph/model/graph.hpp"
 
@@ -35,12 +36,22 @@ model::Graph parse_geojson(std::string_view text, const std::string& source);
 std::string write_geojson(const model::Graph& graph);
 
 // --- pictures ----------------------------------------------------------------------------------
+/// A polyline drawn over the graph (a driven path, a localization estimate). Metres, local frame.
+struct SvgOverlay {
+  std::string id;                    ///< SVG group id (letters, digits, '-')
+  std::string title;                 ///< tooltip / legend text
+  std::vector<model::Vec2> points;   ///< a gap (NaN point) breaks the line
+  std::string stroke = "#d62728";    ///< SVG colour
+  double stroke_px = 2.0;            ///< line width in pixels
+};
+
 struct SvgOptions {
   double pixels_per_metre = 0.0;  ///< 0: chosen so that the longer side is about 1200 px
   double margin_m = 5.0;          ///< empty border around the graph, metres
   bool node_labels = true;        ///< draw node ids (names, if set, in a tooltip)
   bool junction_angles = false;   ///< write each junction's turn angle near its node
   double default_width_m = 1.0;   ///< drawing width for corridors without a width
+  std::vector<SvgOverlay> overlays; ///< drawn last, in order, with a legend
 };
 /// SVG picture to scale: corridors as strokes of their width, one-way ones with an arrow, nodes
 /// as dots. y is flipped so that north is up.
