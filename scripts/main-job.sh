@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The main job on the bundled graphs: validate, summarise, picture, and write a report.
+# The main job on the bundled graphs: validate, summarise, picture, localize a drive, write a report.
 # Usage: scripts/main-job.sh [OUT_DIR]   (needs a built ./build/editor-cli/routegraph)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,6 +28,19 @@ trap 'rm -f "$tmp_report"' EXIT
     echo "Picture: [$name.svg]($name.svg); validation: [$name.validation.json]($name.validation.json)"
     echo
   done
+  echo "## Localizing a simulated drive on the campus"
+  echo
+  echo "A 1.5 km random walk with odometry error (seed 3), localized from a uniform belief:"
+  echo
+  "$rg" --quiet simulate graphs/campus.rgx --random-walk 1500 --seed 3 \
+        -o "$out/campus-drive.log" --truth "$out/campus-drive.truth.csv"
+  echo '```'
+  "$rg" localize graphs/campus.rgx "$out/campus-drive.log" -o "$out/campus-drive.trace.csv" \
+        --svg "$out/campus-drive.svg" --every 10
+  echo '```'
+  echo
+  echo "Trace: [campus-drive.trace.csv](campus-drive.trace.csv); picture: [campus-drive.svg](campus-drive.svg)"
+  echo
 } > "$tmp_report"
 mv "$tmp_report" "$report"
 trap - EXIT
