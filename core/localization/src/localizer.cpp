@@ -192,26 +192,33 @@ void RouteLocalizer::propagate(const Belief& from, const Step& corner, double ne
 }
 
 void RouteLocalizer::normalise(Belief& belief) const {
-  const double n = static_cast<double>(topology_.junctions().size());
+  const std::size_t n = topology_.junctions().size();
+  // Prune first: hypotheses far below the best, or no better than the uniform background,
+  // fall back into the background.
+  double best = 0.0;
+  for (const Hypothesis& h : belief.active) best = std::max(best, h.weight);
+  const double floor = std::max(best * options_.prune_ratio, belief.background);
+  std::erase_if(belief.active, [&](const Hypothesis& h) { return !(h.weight > floor); });
+
   double active = 0.0;
   for (const Hypothesis& h : belief.active) active += h.weight;
-  const double total = active + belief.background * n;
+  const double rest = static_cast<double>(n - belief.active.size());  // junctions on the background
+  const double total = active + belief.background * rest;
   if (!(total > 0.0) || !std::isfinite(total)) {  // nothing explains the drive: start over
-    belief = Belief{{}, 1.0 / n};
+    belief = Belief{{}, 1.0 / static_cast<double>(n)};
     return;
   }
   for (Hypothesis& h : belief.active) h.weight /= total;
   belief.background /= total;
   active /= total;
-  if (belief.background * n < options_.background_mass) {
-    belief.background = options_.background_mass / n;
-    if (active > 0.0)
-      for (Hypothesis& h : belief.active) h.weight *= (1.0 - options_.background_mass) / active;
+  // Keep the background's share at least background_mass, so that nothing is ever zero and
+  // the belief can move (kidnapped robot).
+  if (rest > 0.0 && belief.background * rest < options_.background_mass && active > 0.0) {
+    belief.background = options_.background_mass / rest;
+    for (Hypothesis& h : belief.active) h.weight *= (1.0 - options_.background_mass) / active;
+  } else if (rest == 0.0) {
+    belief.background = options_.background_mass / static_cast<double>(n);  // not part of the sum
   }
-  double best = 0.0;
-  for (const Hypothesis& h : belief.active) best = std::max(best, h.weight);
-  const double floor = std::max(best * options_.prune_ratio, belief.background);
-  std::erase_if(belief.active, [&](const Hypothesis& h) { return h.weight <= floor; });
 }
 
 const RouteLocalizer::Belief& RouteLocalizer::tentative() const {
@@ -254,7 +261,7 @@ std::vector<RouteLocalizer::Weighted> RouteLocalizer::place_hypotheses() const {
   for (const Hypothesis& h : belief.active)
     walk(h.junction, h.entry + driven, h.weight, h.entry_known, delay, 64, place);
   std::sort(places.begin(), places.end(), [](const Weighted& a, const Weighted& b) { return a.weight > b.weight; });
-  double total = belief.background * static_cast<double>(topology_.junctions().size());
+  double total = belief.background * static_cast<double>(topology_.junctions().size() - belief.active.size());
   for (const Weighted& w : places) total += w.weight;
   for (Weighted& w : places) w.estimate.confidence = total > 0.0 ? w.weight / total : 0.0;
   return places;
@@ -283,6 +290,13 @@ std::vector<Estimate> RouteLocalizer::alternatives(std::size_t k) const {
   std::stable_sort(result.begin(), result.end(),
                    [](const Estimate& a, const Estimate& b) { return a.confidence > b.confidence; });
   return result;
+}
+
+double RouteLocalizer::belief(JunctionIndex j) const {
+  if (j >= topology_.junctions().size()) throw ContractError("junction index " + std::to_string(j) + " out of range");
+  for (const Hypothesis& h : last_.active)
+    if (h.junction == j) return h.weight;
+  return last_.background;
 }
 
 std::optional<Estimate> RouteLocalizer::estimate() const {

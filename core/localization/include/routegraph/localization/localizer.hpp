@@ -102,6 +102,10 @@ class RouteLocalizer {
   /// Explicit hypotheses in the last committed belief (the rest is the uniform background).
   std::size_t active_hypotheses() const { return last_.active.size(); }
   const LocalizerOptions& options() const { return options_; }
+  /// Belief in junction j after the last confirmed corner (explicit hypothesis or the uniform
+  /// background): > 0 for every junction, summing to 1 over all junctions. Linear in the
+  /// number of explicit hypotheses.
+  double belief(model::JunctionIndex j) const;
 
   struct Hypothesis {
     model::JunctionIndex junction = 0;
