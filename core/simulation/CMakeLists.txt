@@ -1,3 +1,3 @@
 rg_add_module(simulation
-  SOURCES src/simulate.cpp
+  SOURCES src/simulate.cpp src/degrade.cpp
   PUBLIC_DEPS routegraph::drives routegraph::model)

@@ -24,5 +24,6 @@ Registration register_merge_nodes(CLI::App& app, const Context& context);
 // localization
 Registration register_localize(CLI::App& app, const Context& context);
 Registration register_simulate(CLI::App& app, const Context& context);
+Registration register_degrade(CLI::App& app, const Context& context);
 
 }  // namespace routegraph::cli

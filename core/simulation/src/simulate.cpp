@@ -5,6 +5,7 @@
 #include <numbers>
 #include <random>
 
+#include "odometry.hpp"
 #include "routegraph/error.hpp"
 
 namespace routegraph::simulation {
@@ -12,7 +13,6 @@ namespace {
 
 using model::Vec2;
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 constexpr double kDefaultWidthM = 2.0;   // corridors without a width
 constexpr double kTurnRateRadPerS = 1.0; // turning on the spot (U-turns)
 constexpr double kLookAheadM = 0.4;      // heading follows the path this far ahead: rounded corners
@@ -70,18 +70,16 @@ SimulatedDrive simulate(const model::Topology& topology, const std::vector<Leg>&
 
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
-  const double scale = 1.0 + error.distance_scale_sd * normal(rng);
-  const double drift = error.heading_drift_sd_deg_per_m * kDegree * normal(rng);
-  const double turn_scale = 1.0 + error.turn_scale_sd * normal(rng);
+  detail::OdometryIntegrator odometry(error, rng, normal);
 
   SimulatedDrive out;
   out.drive.source = "simulated";
-  double t = 0.0, odo_x = 0.0, odo_y = 0.0, odo_theta = 0.0;
+  double t = 0.0;
   double true_theta = 0.0;
   const auto emit = [&](const PathPoint& pp) {
     const auto& corridor = topology.corridor(legs[pp.leg].corridor);
     const double width = corridor.width.value_or(kDefaultWidthM);
-    drives::Sample sample{t, odo_x, odo_y, odo_theta, std::nullopt, std::nullopt};
+    drives::Sample sample{t, odometry.x(), odometry.y(), odometry.theta(), std::nullopt, std::nullopt};
     const bool open = pp.offset < opening_radius(topology, corridor.from) ||
                       corridor.length - pp.offset < opening_radius(topology, corridor.to);
     if (!open) {
@@ -96,12 +94,7 @@ SimulatedDrive simulate(const model::Topology& topology, const std::vector<Leg>&
   };
   // Odometry integrates the true motion with its errors.
   const auto move = [&](double ds, double dtheta) {
-    const double ds_odo = ds * scale + error.distance_noise_sd * std::sqrt(ds) * normal(rng);
-    const double dtheta_odo =
-        dtheta * turn_scale + drift * ds + error.heading_noise_sd_deg * kDegree * std::sqrt(ds) * normal(rng);
-    odo_x += ds_odo * std::cos(odo_theta + dtheta_odo / 2.0);
-    odo_y += ds_odo * std::sin(odo_theta + dtheta_odo / 2.0);
-    odo_theta += dtheta_odo;
+    odometry.move(ds, dtheta);
     true_theta += dtheta;
   };
 

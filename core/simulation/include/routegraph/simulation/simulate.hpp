@@ -39,7 +39,11 @@ struct OdometryError {
   double heading_drift_sd_deg_per_m = 0.05;  ///< degrees per metre, one draw per drive (wheel base)
   double heading_noise_sd_deg = 0.5;      ///< degrees per sqrt(metre) driven (random walk)
   double turn_scale_sd = 0.03;            ///< relative error of every rotation, one draw per drive
-  static OdometryError exact() { return {0, 0, 0, 0, 0}; }
+  /// Degrees per sqrt(degree) turned (random walk on rotation: every turn is off by its own
+  /// error). 0 here, so that simulate() drives stay as they were; degrade's paper_sized_error()
+  /// sets it. Drawn only when non-zero.
+  double turn_noise_sd_deg_per_sqrt_deg = 0.0;
+  static OdometryError exact() { return {0, 0, 0, 0, 0, 0}; }
 };
 
 struct TruthSample {

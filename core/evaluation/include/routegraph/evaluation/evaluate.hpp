@@ -1,0 +1,115 @@
+#pragma once
+// How well a localization run did, measured against the ground truth: how long until the
+// estimate is right and stays right, how often it is right afterwards, how far off it is along
+// and across the corridor, and how often it is confident but wrong. Every metric is defined in
+// docs/evaluation.md.
+//
+// Frames: the truth must be in the graph's local frame (metres, x east, y north; radians
+// counter-clockwise from +x). A graph imported from a corrected log's trajectory is in that
+// log's frame, so its corrected poses are the truth as they are.
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "routegraph/drives/drive.hpp"
+#include "routegraph/localization/trace.hpp"
+#include "routegraph/model/topology.hpp"
+
+namespace routegraph::evaluation {
+
+/// A true pose: seconds, metres and radians in the graph's frame.
+struct TruthPose {
+  double t = 0.0;
+  double x = 0.0, y = 0.0;
+  double theta = 0.0;
+};
+
+struct EvaluationOptions {
+  /// Metres: an estimate this close to the true position is right whatever its corridor
+  /// (junction areas, where the true corridor is ambiguous).
+  double position_tolerance_m = 3.0;
+  /// Degrees: a directed corridor is the truth's only if its direction at the projected point
+  /// agrees with the true heading this well.
+  double heading_tolerance_deg = 60.0;
+  /// Metres beyond a corridor's half width (2 m wide if unknown) that the truth may be and still
+  /// project onto it.
+  double corridor_margin_m = 1.5;
+  /// Metres of true travel: the estimate has converged at the first right row after which it is
+  /// right for at least this far (or to the end of the drive).
+  double hold_m = 20.0;
+  /// Seconds: trace rows this far outside the truth's time span take the truth's end pose;
+  /// rows further out are not scored.
+  double time_slack_s = 0.5;
+};
+
+/// One trace row scored against the truth.
+struct RowScore {
+  std::size_t row = 0;          ///< index into Trace::rows
+  double t = 0.0;               ///< seconds
+  TruthPose truth;              ///< true pose at t
+  double true_distance_m = 0.0; ///< metres of true travel since the first scored row
+  model::DirectedIndex truth_corridor = model::kNone;  ///< kNone: truth projects onto no corridor
+  double truth_offset = 0.0;    ///< metres along truth_corridor
+  bool has_estimate = false;
+  bool localized = false;       ///< the trace row counts as localized (confidence threshold)
+  bool right = false;           ///< localized and (truth_corridor or within the position tolerance)
+  /// Metres, estimate minus truth, along / across (positive = left) the truth corridor's
+  /// direction (else the estimate corridor's); NaN without an estimate.
+  double along = std::numeric_limits<double>::quiet_NaN();
+  double across = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// Median, 95th percentile (linear between ranks) and maximum of absolute errors, metres.
+struct ErrorStats {
+  std::size_t count = 0;
+  double median = std::numeric_limits<double>::quiet_NaN();
+  double p95 = std::numeric_limits<double>::quiet_NaN();
+  double max = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct Evaluation {
+  std::vector<RowScore> rows;      ///< the scored rows, in trace order
+  std::size_t unscored_rows = 0;   ///< trace rows outside the truth's time span
+  std::optional<std::size_t> converged;       ///< index into `rows`; nullopt: never
+  double time_to_converge_s = std::numeric_limits<double>::quiet_NaN();      ///< from the first scored row
+  double distance_to_converge_m = std::numeric_limits<double>::quiet_NaN();  ///< true metres, same
+  double share_right_after = std::numeric_limits<double>::quiet_NaN();  ///< [0, 1], rows from `converged` on
+  double share_right = 0.0;             ///< [0, 1], all scored rows
+  double share_confident_wrong = 0.0;   ///< [0, 1], all scored rows: localized but not right
+  ErrorStats along, across;             ///< localized rows from `converged` on
+};
+
+/// Scores `trace` against a truth drive (poses in the graph's frame) paired by time: the truth
+/// is interpolated linearly at each row's t (heading along the shorter arc). Throws
+/// ContractError if the truth has fewer than 2 samples or spans no time (rounded timestamps:
+/// use the per-sample overload), or if no trace row falls within its time span (the message
+/// gives both spans).
+Evaluation evaluate(const model::Topology& topology, const localization::Trace& trace, const drives::Drive& truth,
+                    const EvaluationOptions& options = {});
+
+/// Scores `trace` against one true pose per drive sample: truth[TraceRow::sample]. Use it for
+/// drives made from the truth sample by sample (simulation::degrade). Throws ContractError if
+/// truth.size() != trace.samples.
+Evaluation evaluate(const model::Topology& topology, const localization::Trace& trace,
+                    std::span<const TruthPose> truth_per_sample, const EvaluationOptions& options = {});
+
+/// The poses of a drive as truth (t, x, y, theta of every sample).
+std::vector<TruthPose> truth_poses(const drives::Drive& drive);
+
+/// The truth at time t, interpolated linearly between the samples around it (for equal times,
+/// the last of them). Throws ContractError if t is outside the drive's time span or the drive
+/// is empty.
+TruthPose truth_at(const drives::Drive& truth, double t);
+
+/// The directed corridor the truth is on: nearest to (x, y) among those within their half width
+/// plus options.corridor_margin_m whose direction there agrees with theta within
+/// options.heading_tolerance_deg. nullopt if none. Linear in the corridors' segments.
+std::optional<model::CorridorPoint> truth_corridor(const model::Topology& topology, const TruthPose& pose,
+                                                   const EvaluationOptions& options = {});
+
+/// Median, p95, max of |values| (NaN entries skipped).
+ErrorStats error_stats(std::span<const double> values);
+
+}  // namespace routegraph::evaluation
