@@ -1,9 +1,12 @@
 #include "routegraph/model/topology.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
+#include <string_view>
 
 #include "routegraph/error.hpp"
 
@@ -20,6 +23,28 @@ double heading(const std::vector<Vec2>& line, bool from_start) {
     if (d.squaredNorm() > 0.0) return std::atan2(d.y(), d.x());
   }
   return 0.0;
+}
+
+// Id index (see topology.hpp): slots of indices into an id array, kNone = empty.
+std::vector<std::uint32_t> make_slots(std::size_t ids) {
+  return std::vector<std::uint32_t>(std::bit_ceil(std::max<std::size_t>(2 * ids, 8)), kNone);
+}
+
+// Where `id` is, or the empty slot where it would go. id_of(index) gives a stored id.
+template <typename IdOf>
+std::size_t probe(const std::vector<std::uint32_t>& slots, std::string_view id, const IdOf& id_of) {
+  const std::size_t mask = slots.size() - 1;
+  std::size_t at = std::hash<std::string_view>{}(id) & mask;
+  while (slots[at] != kNone && std::string_view(id_of(slots[at])) != id) at = (at + 1) & mask;
+  return at;
+}
+
+template <typename IdOf>
+std::optional<std::uint32_t> find_id(const std::vector<std::uint32_t>& slots, std::string_view id, const IdOf& id_of) {
+  if (slots.empty()) return std::nullopt;
+  const std::uint32_t index = slots[probe(slots, id, id_of)];
+  if (index == kNone) return std::nullopt;
+  return index;
 }
 
 // Builds CSR adjacency: for each key in [0, keys) the list of items i with key_of(i) == key.
@@ -51,94 +76,146 @@ double project(const Vec2& a, const Vec2& b, const Vec2& p) {
 }  // namespace
 
 double wrap_angle(double radians) {
-  double a = std::remainder(radians, 2.0 * std::numbers::pi);  // [-pi, pi]
-  if (a <= -std::numbers::pi) a += 2.0 * std::numbers::pi;
+  constexpr double kFullTurn = 2.0 * std::numbers::pi;
+  double a;
+  if (std::abs(radians) <= kFullTurn) {
+    // The same value as std::remainder(radians, kFullTurn), several times faster (junction
+    // angles and the localizer's angle fits call this millions of times): the quotient rounds
+    // to 0 or +-1 (ties to even: 0), and radians -+ kFullTurn is exact (Sterbenz lemma).
+    if (radians > 0.5 * kFullTurn) a = radians - kFullTurn;
+    else if (radians < -0.5 * kFullTurn) a = radians + kFullTurn;
+    else a = radians;
+    if (a == 0.0) a = std::copysign(0.0, radians);  // IEEE remainder: a zero takes the sign of x
+  } else {
+    a = std::remainder(radians, kFullTurn);  // [-pi, pi]; NaN for NaN and infinities
+  }
+  if (a <= -std::numbers::pi) a += kFullTurn;
   return a;
 }
 
 Topology::Topology(const Graph& graph) {
+  const auto node_id_of = [this](std::uint32_t n) -> const std::string& { return node_ids_[n]; };
   node_ids_.reserve(graph.nodes.size());
   node_positions_.reserve(graph.nodes.size());
+  node_slots_ = make_slots(graph.nodes.size());
   for (const Node& node : graph.nodes) {
-    if (node_index_.count(node.id)) continue;  // duplicate id: first wins
-    node_index_.emplace(node.id, static_cast<NodeIndex>(node_ids_.size()));
+    std::uint32_t& slot = node_slots_[probe(node_slots_, node.id, node_id_of)];
+    if (slot != kNone) continue;  // duplicate id: first wins
+    slot = static_cast<NodeIndex>(node_ids_.size());
     node_ids_.push_back(node.id);
     node_positions_.push_back(node.position);
   }
 
+  // Directed corridors. The junction loops below read headings, lengths and reverses from
+  // these compact copies rather than from the (large) DirectedCorridor records.
+  std::size_t two_way = 0;
+  for (const Corridor& c : graph.corridors) two_way += c.oneway ? 0 : 1;
+  const std::size_t capacity = graph.corridors.size() + two_way;
+  corridors_.reserve(capacity);
+  std::vector<double> start_heading, end_heading, length;
+  std::vector<DirectedIndex> reverse;
+  start_heading.reserve(capacity);
+  end_heading.reserve(capacity);
+  length.reserve(capacity);
+  reverse.reserve(capacity);
+  const auto add_corridor = [&](DirectedCorridor&& directed) {
+    start_heading.push_back(directed.start_heading = heading(directed.polyline, true));
+    end_heading.push_back(directed.end_heading = heading(directed.polyline, false));
+    length.push_back(directed.length);
+    reverse.push_back(directed.reverse);
+    corridors_.push_back(std::move(directed));
+  };
   for (std::uint32_t ci = 0; ci < graph.corridors.size(); ++ci) {
     const Corridor& c = graph.corridors[ci];
-    auto from = node_index_.find(c.from);
-    auto to = node_index_.find(c.to);
-    if (from == node_index_.end() || to == node_index_.end()) continue;
+    const auto from = find_id(node_slots_, c.from, node_id_of);
+    const auto to = find_id(node_slots_, c.to, node_id_of);
+    if (!from || !to) continue;
+    const auto forward_index = static_cast<DirectedIndex>(corridors_.size());
     DirectedCorridor forward;
     forward.id = c.id;
     forward.corridor = ci;
     forward.forward = true;
-    forward.from = from->second;
-    forward.to = to->second;
+    forward.from = *from;
+    forward.to = *to;
     forward.width = c.width;
-    forward.polyline = c.geometry.size() >= 2
-                           ? c.geometry
-                           : std::vector<Vec2>{node_positions_[forward.from], node_positions_[forward.to]};
-    forward.length = c.measured_length ? *c.measured_length : polyline_length(forward.polyline);
-    forward.start_heading = heading(forward.polyline, true);
-    forward.end_heading = heading(forward.polyline, false);
-    const auto forward_index = static_cast<DirectedIndex>(corridors_.size());
-    corridors_.push_back(std::move(forward));
-    if (!c.oneway) {
-      DirectedCorridor backward = corridors_.back();
-      backward.id = c.id + "~";
-      backward.forward = false;
-      std::swap(backward.from, backward.to);
-      std::reverse(backward.polyline.begin(), backward.polyline.end());
-      backward.start_heading = heading(backward.polyline, true);
-      backward.end_heading = heading(backward.polyline, false);
-      backward.reverse = forward_index;
-      corridors_[forward_index].reverse = forward_index + 1;
-      corridors_.push_back(std::move(backward));
+    if (c.geometry.size() >= 2) {
+      forward.polyline = c.geometry;
+    } else {
+      forward.polyline.reserve(2);
+      forward.polyline.push_back(node_positions_[*from]);
+      forward.polyline.push_back(node_positions_[*to]);
     }
+    forward.length = c.measured_length ? *c.measured_length : polyline_length(forward.polyline);
+    if (!c.oneway) forward.reverse = forward_index + 1;
+    DirectedCorridor backward;
+    if (!c.oneway) {
+      backward.id.reserve(c.id.size() + 1);
+      backward.id.append(c.id).push_back('~');
+      backward.corridor = ci;
+      backward.forward = false;
+      backward.from = *to;
+      backward.to = *from;
+      backward.length = forward.length;
+      backward.width = c.width;
+      backward.reverse = forward_index;
+      backward.polyline.assign(forward.polyline.rbegin(), forward.polyline.rend());
+    }
+    add_corridor(std::move(forward));
+    if (!c.oneway) add_corridor(std::move(backward));
   }
-  for (DirectedIndex d = 0; d < corridors_.size(); ++d) corridor_index_.emplace(corridors_[d].id, d);
+  const std::size_t directed = corridors_.size();
+  const auto corridor_id_of = [this](std::uint32_t d) -> const std::string& { return corridors_[d].id; };
+  corridor_slots_ = make_slots(directed);
+  for (DirectedIndex d = 0; d < directed; ++d) {
+    std::uint32_t& slot = corridor_slots_[probe(corridor_slots_, corridors_[d].id, corridor_id_of)];
+    if (slot == kNone) slot = d;  // duplicate id: first wins
+  }
 
   const std::size_t nodes = node_ids_.size();
-  const std::size_t directed = corridors_.size();
   build_csr(nodes, directed, [&](std::size_t i) { return corridors_[i].from; }, out_offsets_, out_list_);
   build_csr(nodes, directed, [&](std::size_t i) { return corridors_[i].to; }, in_offsets_, in_list_);
 
-  // Ordinary junctions, grouped by node, then turn-junctions in corridor order.
+  // Ordinary junctions, grouped by node, then turn-junctions in corridor order. Counted first
+  // so that the array is allocated once.
+  const auto joins = [&](DirectedIndex in, DirectedIndex out) {
+    return out != reverse[in] && out != in;  // no U-turn, no turn from a self-loop into itself
+  };
+  std::size_t ordinary = 0, turns = 0;
+  for (NodeIndex n = 0; n < nodes; ++n)
+    for (std::uint32_t i = in_offsets_[n]; i < in_offsets_[n + 1]; ++i)
+      for (std::uint32_t o = out_offsets_[n]; o < out_offsets_[n + 1]; ++o) ordinary += joins(in_list_[i], out_list_[o]);
+  for (DirectedIndex c = 0; c < directed; ++c) turns += reverse[c] != kNone;
+  junctions_.reserve(ordinary + turns);
   for (NodeIndex n = 0; n < nodes; ++n) {
-    for (DirectedIndex in : csr_row(in_offsets_, in_list_, n)) {
-      for (DirectedIndex out : csr_row(out_offsets_, out_list_, n)) {
-        if (out == corridors_[in].reverse) continue;
-        if (out == in) continue;  // self-loop corridor: no turn from it into itself
-        const double turn = wrap_angle(corridors_[out].start_heading - corridors_[in].end_heading);
-        junctions_.push_back(Junction{in, out, n, turn * 180.0 / std::numbers::pi, corridors_[out].length, false});
+    for (std::uint32_t i = in_offsets_[n]; i < in_offsets_[n + 1]; ++i) {
+      const DirectedIndex in = in_list_[i];
+      for (std::uint32_t o = out_offsets_[n]; o < out_offsets_[n + 1]; ++o) {
+        const DirectedIndex out = out_list_[o];
+        if (!joins(in, out)) continue;
+        const double turn = wrap_angle(start_heading[out] - end_heading[in]);
+        junctions_.push_back(Junction{in, out, n, turn * 180.0 / std::numbers::pi, length[out], false});
       }
     }
   }
   ordinary_junctions_ = junctions_.size();
   turn_of_.assign(directed, kNone);
   for (DirectedIndex c = 0; c < directed; ++c) {
-    const DirectedIndex r = corridors_[c].reverse;
+    const DirectedIndex r = reverse[c];
     if (r == kNone) continue;
     turn_of_[c] = static_cast<JunctionIndex>(junctions_.size());
-    junctions_.push_back(Junction{c, r, corridors_[c].to, 180.0, corridors_[r].length, true});
+    junctions_.push_back(Junction{c, r, corridors_[c].to, 180.0, length[r], true});
   }
   build_csr(directed, junctions_.size(), [&](std::size_t j) { return junctions_[j].in; }, jout_offsets_, jout_list_);
   build_csr(directed, junctions_.size(), [&](std::size_t j) { return junctions_[j].out; }, jin_offsets_, jin_list_);
 }
 
 std::optional<NodeIndex> Topology::find_node(const std::string& id) const {
-  auto it = node_index_.find(id);
-  if (it == node_index_.end()) return std::nullopt;
-  return it->second;
+  return find_id(node_slots_, id, [this](std::uint32_t n) -> const std::string& { return node_ids_[n]; });
 }
 
 std::optional<DirectedIndex> Topology::find_corridor(const std::string& directed_id) const {
-  auto it = corridor_index_.find(directed_id);
-  if (it == corridor_index_.end()) return std::nullopt;
-  return it->second;
+  return find_id(corridor_slots_, directed_id,
+                 [this](std::uint32_t d) -> const std::string& { return corridors_[d].id; });
 }
 
 std::optional<DirectedIndex> Topology::find_corridor(NodeIndex from, NodeIndex to) const {

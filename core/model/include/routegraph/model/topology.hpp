@@ -108,9 +108,12 @@ class Topology {
  private:
   std::vector<std::string> node_ids_;
   std::vector<Vec2> node_positions_;
-  std::unordered_map<std::string, NodeIndex> node_index_;
+  // Id look-up: open-addressing hash tables (power-of-two size, linear probing) whose slots
+  // hold indices into node_ids_ / corridors_ (kNone = empty). No per-id allocation, no copy
+  // of the ids (an unordered_map cost two thirds of the build time on large grids).
+  std::vector<std::uint32_t> node_slots_;
   std::vector<DirectedCorridor> corridors_;
-  std::unordered_map<std::string, DirectedIndex> corridor_index_;
+  std::vector<std::uint32_t> corridor_slots_;
   std::vector<std::uint32_t> out_offsets_, out_list_, in_offsets_, in_list_;  // per node (CSR)
   std::vector<Junction> junctions_;
   std::size_t ordinary_junctions_ = 0;
