@@ -1,9 +1,11 @@
-# Google Benchmark suites: bench/bench_*.cpp
+# Google Benchmark suites: bench/bench_*.cpp (built with the project, not run in CI).
+# bench/run-commands.sh times whole `routegraph` commands; results in docs/performance.md.
 file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 foreach(source ${benches})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE routegraph::io routegraph::validation routegraph::geo
+                        routegraph::localization routegraph::simulation routegraph::drives
                         routegraph::model benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE ROUTEGRAPH_SHARED_DATA="${ROUTEGRAPH_SHARED_DATA}"
                              ROUTEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
