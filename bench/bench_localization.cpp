@@ -1,0 +1,225 @@
+// Benchmarks of the RouteLoc localizer: samples per second on recorded and simulated drives,
+// time per corner update against the number of junctions (synthetic grids), and memory per
+// junction (Topology + localizer state, from glibc mallinfo2 deltas).
+//
+// Run: build-bench/bench/bench_localization [--benchmark_filter=REGEX]
+#include <benchmark/benchmark.h>
+#include <malloc.h>
+
+#include <ctime>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "grid.hpp"
+#include "routegraph/drives/reader.hpp"
+#include "routegraph/io/formats.hpp"
+#include "routegraph/localization/localizer.hpp"
+#include "routegraph/model/topology.hpp"
+#include "routegraph/simulation/simulate.hpp"
+
+namespace {
+
+namespace model = routegraph::model;
+namespace drives = routegraph::drives;
+namespace localization = routegraph::localization;
+namespace simulation = routegraph::simulation;
+using routegraph::bench::grid_side_for_junctions;
+using routegraph::bench::make_grid;
+using routegraph::bench::staircase_route;
+
+constexpr double kRobotRateHz = 31.25;  // the paper's 32 ms sampling period
+
+// A graph, its topology and a drive on it, built once per process.
+struct Scenario {
+  model::Graph graph;
+  std::unique_ptr<model::Topology> topology;
+  drives::Drive drive;
+  std::string skip;  // non-empty: the scenario's data is missing
+};
+
+std::filesystem::path campus_path() { return std::filesystem::path(ROUTEGRAPH_SOURCE_DIR) / "graphs" / "campus.rgx"; }
+
+Scenario load_campus() {
+  Scenario s;
+  if (!std::filesystem::exists(campus_path())) {
+    s.skip = "missing " + campus_path().string();
+    return s;
+  }
+  s.graph = routegraph::io::read_graph(campus_path());
+  s.topology = std::make_unique<model::Topology>(s.graph);
+  return s;
+}
+
+// The raw-odometry MIT CSAIL drive, localized on the campus graph (the wrong building: this
+// measures speed, not accuracy).
+const Scenario& mit_on_campus() {
+  static const Scenario scenario = [] {
+    Scenario s = load_campus();
+    const std::filesystem::path drive = std::filesystem::path(ROUTEGRAPH_SHARED_DATA) / "drives" / "mit-csail.clf";
+    if (!std::filesystem::exists(drive)) s.skip = "missing " + drive.string();
+    if (s.skip.empty()) s.drive = drives::read_drive(drive);
+    return s;
+  }();
+  return scenario;
+}
+
+// A simulated 1.5 km random walk on the campus graph (like `routegraph simulate graphs/campus.rgx
+// --random-walk 1500 --seed 3`), default odometry error.
+const Scenario& simulated_on_campus() {
+  static const Scenario scenario = [] {
+    Scenario s = load_campus();
+    if (!s.skip.empty()) return s;
+    const auto legs = simulation::random_walk(*s.topology, 1500.0, 3);
+    s.drive = simulation::simulate(*s.topology, legs, simulation::RobotOptions{}, simulation::OdometryError{}, 3).drive;
+    return s;
+  }();
+  return scenario;
+}
+
+// A k x k grid (k chosen for about `junctions` ordinary junctions) and a staircase drive of up
+// to 24 corridors across it: a corner at every node.
+const Scenario& grid_scenario(std::size_t junctions) {
+  static std::map<std::size_t, std::unique_ptr<Scenario>> cache;
+  auto& slot = cache[junctions];
+  if (!slot) {
+    slot = std::make_unique<Scenario>();
+    const std::size_t k = grid_side_for_junctions(junctions);
+    slot->graph = make_grid(k);
+    slot->topology = std::make_unique<model::Topology>(slot->graph);
+    const auto legs = simulation::route_through(*slot->topology, staircase_route(k, 24));
+    slot->drive = simulation::simulate(*slot->topology, legs, simulation::RobotOptions{}, simulation::OdometryError{}, 1).drive;
+  }
+  return *slot;
+}
+
+// Streaming localization of a whole drive per iteration; items/s = samples per second.
+// with_estimate: also query estimate() after every sample, as `routegraph localize` does.
+void localize_drive(benchmark::State& state, const Scenario& scenario, bool with_estimate) {
+  if (!scenario.skip.empty()) {
+    state.SkipWithError(scenario.skip.c_str());
+    return;
+  }
+  std::size_t corners = 0, localized = 0;
+  for (auto _ : state) {
+    localization::RouteLocalizer localizer(*scenario.topology);
+    localized = 0;
+    for (const drives::Sample& sample : scenario.drive.samples) {
+      localizer.add(sample);
+      if (with_estimate) {
+        const std::optional<localization::Estimate> estimate = localizer.estimate();
+        if (estimate && estimate->confidence >= localizer.options().confident) ++localized;
+        benchmark::DoNotOptimize(estimate);
+      }
+    }
+    corners = localizer.corners_used();
+  }
+  const auto samples = static_cast<double>(scenario.drive.samples.size());
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(scenario.drive.samples.size()));
+  state.counters["samples"] = samples;
+  state.counters["corners"] = static_cast<double>(corners);
+  state.counters["junctions"] = static_cast<double>(scenario.topology->junctions().size());
+  if (with_estimate) state.counters["localized_samples"] = static_cast<double>(localized);
+  // Real-time factor against the robot's 31.25 Hz: (samples / s) / 31.25.
+  state.counters["x_realtime"] =
+      benchmark::Counter(samples * static_cast<double>(state.iterations()) / kRobotRateHz, benchmark::Counter::kIsRate);
+}
+
+void BM_LocalizeMitCsailOnCampus(benchmark::State& state) { localize_drive(state, mit_on_campus(), state.range(0) != 0); }
+BENCHMARK(BM_LocalizeMitCsailOnCampus)->ArgName("estimate")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_LocalizeSimulatedCampus(benchmark::State& state) {
+  localize_drive(state, simulated_on_campus(), state.range(0) != 0);
+}
+BENCHMARK(BM_LocalizeSimulatedCampus)->ArgName("estimate")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// CPU seconds of this thread: the machine is shared, wall time would count other people's work.
+double thread_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// One iteration = one corner update: the add() whose sample makes the generalizer confirm a
+// corner and the localizer propagate its belief over the junctions. Only that call is timed
+// (manual time, as thread CPU time); feeding the samples between corners is not. At the end of the drive the
+// localizer starts over from the uniform belief. The confirmation of C_1 is not counted (it
+// does not propagate: the first corner's angle is "don't care").
+void BM_CornerUpdate(benchmark::State& state) {
+  const Scenario& scenario = grid_scenario(static_cast<std::size_t>(state.range(0)));
+  const auto& samples = scenario.drive.samples;
+  localization::RouteLocalizer localizer(*scenario.topology);
+  std::size_t next = 0;
+  double active = 0.0;
+  for (auto _ : state) {
+    for (;;) {
+      if (next == samples.size()) {
+        localizer.reset();
+        next = 0;
+      }
+      const std::size_t before = localizer.corners_used();
+      const double start = thread_cpu_seconds();
+      localizer.add(samples[next++]);
+      const double stop = thread_cpu_seconds();
+      if (localizer.corners_used() > before && localizer.corners_used() >= 2) {
+        state.SetIterationTime(stop - start);
+        active += static_cast<double>(localizer.active_hypotheses());
+        break;
+      }
+    }
+  }
+  const auto junctions = static_cast<double>(scenario.topology->junctions().size());
+  state.counters["junctions"] = junctions;
+  state.counters["ordinary_junctions"] = static_cast<double>(scenario.topology->junction_count());
+  state.counters["active_hyp"] = active / static_cast<double>(state.iterations());
+  // Nanoseconds per junction and corner: constant if the update is linear in the junctions.
+  state.counters["ns_per_junction"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * junctions * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_CornerUpdate)->Arg(100)->Arg(10'000)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CornerUpdate)->Arg(1'000'000)->Iterations(6)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+// Bytes of heap in use (glibc: small-chunk arena bytes plus mmapped large blocks).
+std::size_t heap_in_use() {
+  const struct mallinfo2 info = mallinfo2();
+  return info.uordblks + info.hblkhd;
+}
+
+// Memory per junction (junctions() incl. turn-junctions) on a grid: the Topology, and the
+// localizer's retained state after kMemoryCorners corners of the staircase drive (generalizer,
+// beliefs, scratch; the active hypotheses have reached their steady number by then).
+// Not a timing benchmark: one iteration, the counters are the result.
+constexpr std::size_t kMemoryCorners = 6;
+
+void BM_MemoryPerJunction(benchmark::State& state) {
+  const Scenario& scenario = grid_scenario(static_cast<std::size_t>(state.range(0)));
+  double topology_bytes = 0.0, localizer_bytes = 0.0, junctions = 0.0, active = 0.0;
+  for (auto _ : state) {
+    const std::size_t start = heap_in_use();
+    auto topology = std::make_unique<model::Topology>(scenario.graph);
+    const std::size_t built = heap_in_use();
+    auto localizer = std::make_unique<localization::RouteLocalizer>(*topology);
+    for (const drives::Sample& sample : scenario.drive.samples) {
+      localizer->add(sample);
+      if (localizer->corners_used() >= kMemoryCorners) break;
+    }
+    benchmark::DoNotOptimize(localizer->estimate());
+    const std::size_t driven = heap_in_use();
+    topology_bytes = static_cast<double>(built - start);
+    localizer_bytes = static_cast<double>(driven - built);
+    junctions = static_cast<double>(topology->junctions().size());
+    active = static_cast<double>(localizer->active_hypotheses());
+  }
+  state.counters["junctions"] = junctions;
+  state.counters["active_hyp"] = active;
+  state.counters["topology_B_per_junction"] = topology_bytes / junctions;
+  state.counters["localizer_B_per_junction"] = localizer_bytes / junctions;
+  state.counters["total_B_per_junction"] = (topology_bytes + localizer_bytes) / junctions;
+}
+BENCHMARK(BM_MemoryPerJunction)->Arg(100)->Arg(10'000)->Arg(1'000'000)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
