@@ -1,4 +1,4 @@
 rg_add_module(evaluation
-  SOURCES src/evaluate.cpp src/pairing.cpp src/text_lines.cpp
+  SOURCES src/evaluate.cpp src/pairing.cpp src/text_lines.cpp src/report.cpp
   PUBLIC_DEPS routegraph::localization routegraph::drives routegraph::model
   PRIVATE_DEPS ZLIB::ZLIB)

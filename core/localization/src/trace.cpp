@@ -38,6 +38,8 @@ Trace localize_drive(const model::Topology& topology, const drives::Drive& drive
   }
   trace.samples = drive.samples.size();
   trace.corners = localizer.generalizer().corners().size();
+  for (const Corner& corner : localizer.generalizer().corners())
+    if (!corner.first) trace.corner_times.push_back(corner.t);
   trace.seconds = drive.samples.back().t - drive.samples.front().t;
   trace.driven_m = odometer;
   return trace;

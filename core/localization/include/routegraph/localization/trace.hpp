@@ -24,6 +24,7 @@ struct Trace {
   std::vector<TraceRow> rows;
   std::size_t samples = 0;                        ///< samples fed
   std::size_t corners = 0;                        ///< corners the generalizer confirmed
+  std::vector<double> corner_times;               ///< seconds: t of every confirmed corner after C_1
   std::optional<std::size_t> first_localized;     ///< index into rows of the first localized row
   double seconds = 0.0;                           ///< drive duration (last t - first t)
   double driven_m = 0.0;                          ///< odometry metres of the whole drive

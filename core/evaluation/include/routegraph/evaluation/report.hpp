@@ -1,0 +1,48 @@
+#pragma once
+// Pieces of a localization check (`routegraph check`) beyond evaluate(): reading the truth,
+// the generalizer's corners against the turns actually driven, and the deviation-over-time
+// picture (like the RouteLoc paper's Fig. 6).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "routegraph/drives/drive.hpp"
+#include "routegraph/evaluation/evaluate.hpp"
+
+namespace routegraph::evaluation {
+
+/// Reads ground truth: a CSV whose header starts with `t,x,y,theta` (further columns are
+/// ignored; seconds, metres, radians in the graph's frame) or a (corrected) CARMEN log read with
+/// drives::read_drive. Throws InputError naming the file and line for malformed CSV rows.
+drives::Drive read_truth(const std::filesystem::path& path);
+
+struct CornerAccuracyOptions {
+  /// Degrees: turns of the truth at junctions (or turning around) at least this sharp count as
+  /// corners a generalizer should find (its own threshold is 30 degrees).
+  double min_turn_deg = 45.0;
+  /// Metres: a corner matches a turn if the true position at the corner's time is this close
+  /// to where the truth turned.
+  double match_radius_m = 6.0;
+};
+
+struct CornerAccuracy {
+  std::size_t corners = 0;           ///< corners the generalizer confirmed (after C_1), scored
+  std::size_t turns = 0;             ///< turns the truth made at junctions (or U-turns)
+  std::size_t matched = 0;           ///< one-to-one matches
+  double precision = 0.0;            ///< matched / corners (1 if no corners)
+  double recall = 0.0;               ///< matched / turns (1 if no turns)
+};
+
+/// The generalizer's corners (their times) against the truth's turns, both taken from the
+/// scored rows of an Evaluation: a turn is where the true corridor changes to one that leaves the
+/// previous one's end node at an angle of at least min_turn_deg, or to its own reverse. Greedy
+/// one-to-one matching in time order.
+CornerAccuracy corner_accuracy(const model::Topology& topology, const Evaluation& evaluation,
+                               const std::vector<double>& corner_times, const CornerAccuracyOptions& options = {});
+
+/// SVG plot of the position error (metres) over time (seconds since the first scored row):
+/// grey while not localized, green when right, red when confident but wrong; along and across
+/// errors as thin lines; a dashed line at `mark_t` (e.g. a kidnap), if finite.
+std::string deviation_svg(const Evaluation& evaluation, const std::string& title, double mark_t);
+
+}  // namespace routegraph::evaluation
