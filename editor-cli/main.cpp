@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
       register_move_node(app, context),  register_rename(app, context),
       register_set(app, context),        register_split(app, context),
       register_merge_nodes(app, context),
+      register_import(app, context),
       register_localize(app, context),   register_simulate(app, context),
       register_degrade(app, context),
   };

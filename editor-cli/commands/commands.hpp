@@ -21,9 +21,12 @@ Registration register_rename(CLI::App& app, const Context& context);
 Registration register_set(CLI::App& app, const Context& context);
 Registration register_split(CLI::App& app, const Context& context);
 Registration register_merge_nodes(CLI::App& app, const Context& context);
+// importing
+Registration register_import(CLI::App& app, const Context& context);
 // localization
 Registration register_localize(CLI::App& app, const Context& context);
 Registration register_simulate(CLI::App& app, const Context& context);
+Registration register_check(CLI::App& app, const Context& context);
 Registration register_degrade(CLI::App& app, const Context& context);
 
 }  // namespace routegraph::cli

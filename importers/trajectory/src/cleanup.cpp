@@ -1,0 +1,137 @@
+// Step 3 of the trajectory importer: passes that turn the grown graph into a clean route graph.
+#include <algorithm>
+#include <numeric>
+
+#include "planar_builder.hpp"
+
+namespace routegraph::importers::detail {
+namespace {
+
+constexpr int kMaxRounds = 50;  // each pass converges in a few rounds; this only bounds bad cases
+
+// Nodes closer than the radius (the means drifted together): the closest pair first.
+bool merge_close_nodes(PlanarGraph& graph) {
+  bool changed = false;
+  for (int round = 0; round < kMaxRounds; ++round) {
+    double best = graph.radius();
+    std::size_t keep = 0, gone = 0;
+    const auto& nodes = graph.nodes();
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      if (!nodes[i].alive) continue;
+      for (std::size_t j = i + 1; j < nodes.size(); ++j) {
+        if (!nodes[j].alive) continue;
+        const double d = (graph.position(i) - graph.position(j)).norm();
+        if (d < best) best = d, keep = i, gone = j;
+      }
+    }
+    if (keep == gone) break;
+    graph.merge_nodes(keep, gone);
+    changed = true;
+  }
+  return changed;
+}
+
+// A corridor passing within the radius of a node is split there (a corner or junction on it).
+bool route_through_nodes(PlanarGraph& graph) {
+  bool changed = false;
+  for (std::size_t c = 0; c < graph.corridors().size(); ++c) {
+    const PlanarCorridor corridor = graph.corridors()[c];
+    if (!corridor.alive) continue;
+    const Vec2 a = graph.position(corridor.a), b = graph.position(corridor.b);
+    double best = graph.radius();
+    std::size_t on = SIZE_MAX;
+    for (std::size_t n = 0; n < graph.nodes().size(); ++n) {
+      if (!graph.nodes()[n].alive || n == corridor.a || n == corridor.b) continue;
+      const double s = project_param(graph.position(n), a, b);
+      const double d = segment_distance(graph.position(n), a, b);
+      if (s > 0.0 && s < 1.0 && d < best) best = d, on = n;
+    }
+    if (on == SIZE_MAX) continue;
+    graph.split(c, on);  // appends the two halves, which this loop visits later
+    changed = true;
+  }
+  return changed;
+}
+
+// Corridors that cross without a node get one at the crossing.
+bool node_every_crossing(PlanarGraph& graph) {
+  bool changed = false;
+  for (std::size_t c = 0; c < graph.corridors().size(); ++c) {
+    for (std::size_t d = c + 1; d < graph.corridors().size(); ++d) {
+      const PlanarCorridor x = graph.corridors()[c], y = graph.corridors()[d];
+      if (!x.alive) break;
+      if (!y.alive || x.a == y.a || x.a == y.b || x.b == y.a || x.b == y.b) continue;
+      const Vec2 p = graph.position(x.a), q = graph.position(x.b);
+      const auto s = crossing_param(p, q, graph.position(y.a), graph.position(y.b));
+      if (!s) continue;
+      const Vec2 at = p + *s * (q - p);
+      const auto near = graph.node_near(at);
+      const std::size_t n = near ? *near : graph.add_node(at);
+      graph.split(c, n);
+      graph.split(d, n);
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+// Corridors shorter than min_length: a dead-end stub is dropped, anything else contracted.
+bool remove_short_corridors(PlanarGraph& graph, double min_length) {
+  bool changed = false;
+  for (std::size_t c = 0; c < graph.corridors().size(); ++c) {
+    const PlanarCorridor corridor = graph.corridors()[c];
+    if (!corridor.alive || graph.length(c) >= min_length) continue;
+    const bool a_end = graph.degree(corridor.a) == 1, b_end = graph.degree(corridor.b) == 1;
+    if (a_end || b_end) {
+      graph.remove_corridor(c);
+      if (a_end) graph.kill_node(corridor.a);
+      if (b_end) graph.kill_node(corridor.b);
+    } else {
+      graph.merge_nodes(corridor.a, corridor.b);
+    }
+    changed = true;
+  }
+  // Nodes left without corridors are gone.
+  for (std::size_t n = 0; n < graph.nodes().size(); ++n)
+    if (graph.nodes()[n].alive && graph.degree(n) == 0) graph.kill_node(n);
+  return changed;
+}
+
+std::size_t keep_largest_component(PlanarGraph& graph) {
+  const std::size_t count = graph.nodes().size();
+  std::vector<std::size_t> parent(count);
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  auto root = [&](std::size_t n) {
+    while (parent[n] != n) n = parent[n] = parent[parent[n]];
+    return n;
+  };
+  for (const PlanarCorridor& c : graph.corridors())
+    if (c.alive) parent[root(c.a)] = root(c.b);
+  std::vector<std::size_t> size(count, 0);
+  for (std::size_t n = 0; n < count; ++n)
+    if (graph.nodes()[n].alive) ++size[root(n)];
+  const std::size_t largest = static_cast<std::size_t>(std::max_element(size.begin(), size.end()) - size.begin());
+  std::size_t dropped = 0;
+  for (std::size_t n = 0; n < count; ++n) {
+    if (graph.nodes()[n].alive && root(n) != largest) {
+      graph.kill_node(n);
+      ++dropped;
+    }
+  }
+  return dropped;
+}
+
+}  // namespace
+
+std::size_t clean_up(PlanarGraph& graph, double min_length) {
+  for (int round = 0; round < kMaxRounds; ++round) {
+    bool changed = merge_close_nodes(graph);
+    changed |= route_through_nodes(graph);
+    changed |= node_every_crossing(graph);
+    changed |= remove_short_corridors(graph, min_length);
+    if (!changed) break;
+  }
+  return graph.nodes().empty() ? 0 : keep_largest_component(graph);
+}
+
+}  // namespace routegraph::importers::detail
