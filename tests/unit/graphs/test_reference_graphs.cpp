@@ -29,6 +29,11 @@ struct Documented {
 constexpr Documented kCampus{"campus.rgx", 46, 51, 102, 144, 102, 1, 2148.28, 4.30, 179.08};
 constexpr Documented kOffice{"office-floor.rgx", 15, 16, 31, 48, 30, 1, 208.41, 4.30, 35.59};
 constexpr Documented kWing{"symmetric-wing.rgx", 17, 18, 36, 48, 36, 1, 330.31, 6.00, 40.05};
+// Made from the corrected Radish logs by `routegraph import trajectory` (graphs/README.md).
+constexpr Documented kCsail{"csail.rgx", 29, 34, 68, 112, 68, 1, 230.67, 3.18, 17.97};
+constexpr Documented kIntel{"intel.rgx", 25, 28, 56, 112, 56, 1, 147.50, 3.08, 15.65};
+constexpr Documented kAces{"aces.rgx", 9, 12, 24, 44, 24, 1, 242.16, 17.52, 23.84};
+constexpr Documented kFreiburg101{"freiburg-101.rgx", 18, 23, 46, 84, 46, 1, 127.88, 3.30, 23.68};
 constexpr double kLengthTolerance_m = 0.005;  // half the documented precision
 
 std::string path_of(const char* file) { return std::string(ROUTEGRAPH_SOURCE_DIR) + "/graphs/" + file; }
@@ -112,7 +117,7 @@ TEST_P(ReferenceGraph, NativeXmlRoundTripIsByteIdentical) {
   EXPECT_EQ(io::write_native(io::parse_native(text, GetParam().file)), text);
 }
 
-INSTANTIATE_TEST_SUITE_P(Graphs, ReferenceGraph, ::testing::Values(kCampus, kOffice, kWing),
+INSTANTIATE_TEST_SUITE_P(Graphs, ReferenceGraph, ::testing::Values(kCampus, kOffice, kWing, kCsail, kIntel, kAces, kFreiburg101),
                          [](const auto& info) {
                            std::string name = info.param.file;
                            name = name.substr(0, name.find('.'));
