@@ -79,8 +79,10 @@ struct TrajectoryReport {
 /// Builds a route graph from a drive's (x, y) poses (theta is not used: the direction of
 /// motion is). Nodes are "n1", "n2", ... and corridors "<from>-<to>", all two-way, with a
 /// width, straight or with bend geometry. If `report` is given it is filled in.
-/// Throws ContractError if an option is out of range (lengths and widths must be positive and
-/// finite, merge_radius_m > simplify_tolerance_m is not required; angles in (0, 90)), and
+/// Node positions are points of the path (where the node was first seen), so a junction lies
+/// within merge_radius_m of the true crossing.
+/// Throws ContractError if an option is out of range (lengths and widths finite and > 0,
+/// min_corner_deg in (0, 180), max_parallel_deg in (0, 90)), and
 /// InputError(Drive::source, ...) if the drive holds non-finite positions or does not move
 /// far enough to give a single corridor of min_length_m.
 model::Graph graph_from_trajectory(const drives::Drive& truth, const TrajectoryOptions& options = {},
