@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
       register_set(app, context),        register_split(app, context),
       register_merge_nodes(app, context),
       register_import(app, context),
-      register_localize(app, context),   register_simulate(app, context),
+      register_localize(app, context),   register_simulate(app, context), register_check(app, context),
       register_degrade(app, context),
   };
   // After the commands, so that they do not inherit it.
