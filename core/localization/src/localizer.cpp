@@ -225,9 +225,12 @@ const RouteLocalizer::Belief& RouteLocalizer::tentative() const {
   const auto current = generalizer_.current();
   const auto& corners = generalizer_.corners();
   if (!current || current->first || corners.empty()) return last_;
-  // The volatile last corner, as if it were final; cached while its angle stays within a degree.
+  // The volatile last corner, as if it were final; cached while its angle moves by less than
+  // kTentativeStepDeg (a tenth of the angle tolerance: the estimate does not change visibly,
+  // and a 90 degree turn costs a few propagations instead of ninety).
+  constexpr double kTentativeStepDeg = 4.0;
   const double angle = current->angle_deg;
-  if (tentative_corners_ == committed_ && std::abs(angle - tentative_angle_) < 1.0) return tentative_;
+  if (tentative_corners_ == committed_ && std::abs(angle - tentative_angle_) < kTentativeStepDeg) return tentative_;
   const Step corner{angle, corners.back().length_m};
   const bool has_previous = corners.size() >= 2;
   const Step previous_corner{corners.back().angle_deg, has_previous ? corners[corners.size() - 2].length_m : 0.0};
