@@ -19,6 +19,15 @@ void put_number(std::ostream& out, double value) {
   out.write(buffer, end - buffer);
 }
 
+/// The sample's pose "x<sep>y<sep>theta", each in shortest round-trip form.
+void put_pose(std::ostream& out, const Sample& s, char separator) {
+  put_number(out, s.x);
+  out << separator;
+  put_number(out, s.y);
+  out << separator;
+  put_number(out, s.theta);
+}
+
 }  // namespace
 
 double path_length(std::span<const Sample> samples) {
@@ -41,11 +50,7 @@ void write_csv(const Drive& drive, std::ostream& out) {
   for (const Sample& s : drive.samples) {
     put_number(out, s.t);
     out << ',';
-    put_number(out, s.x);
-    out << ',';
-    put_number(out, s.y);
-    out << ',';
-    put_number(out, s.theta);
+    put_pose(out, s, ',');
     out << ',';
     if (s.left) put_number(out, *s.left);
     out << ',';
@@ -63,9 +68,7 @@ void write_csv(const Drive& drive, const std::filesystem::path& path) {
   if (!out) throw Error("write_csv: cannot write " + path.string());
 }
 
-}  // namespace routegraph::drives
 
-namespace routegraph::drives {
 
 void write_carmen(const Drive& drive, std::ostream& out, int beams, double max_range_m) {
   if (beams < 3 || beams % 2 == 0) throw ContractError("write_carmen: beams must be odd and at least 3");
@@ -86,13 +89,9 @@ void write_carmen(const Drive& drive, std::ostream& out, int beams, double max_r
       std::snprintf(range, sizeof range, " %.3f", r);
       out << range;
     }
-    for (int twice = 0; twice < 2; ++twice) {
+    for (int twice = 0; twice < 2; ++twice) {  // laser pose, then odometry pose: the same here
       out << ' ';
-      put_number(out, s.x);
-      out << ' ';
-      put_number(out, s.y);
-      out << ' ';
-      put_number(out, s.theta);
+      put_pose(out, s, ' ');
     }
     out << ' ';
     put_number(out, s.t);
