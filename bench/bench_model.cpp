@@ -75,32 +75,8 @@ std::filesystem::path reference_graph(const std::string& name) {
   return std::filesystem::path(ROUTEGRAPH_SOURCE_DIR) / "graphs" / name;
 }
 
-// Every built-in check on one reference graph (graph read once, outside the timing).
-void BM_ValidateReference(benchmark::State& state, const std::string& name) {
-  const std::filesystem::path path = reference_graph(name);
-  if (!std::filesystem::exists(path)) {
-    state.SkipWithError(("missing " + path.string()).c_str());
-    return;
-  }
-  const model::Graph graph = io::read_graph(path);
-  const routegraph::validation::Registry registry = routegraph::validation::builtin_registry();
-  std::size_t issues = 0;
-  for (auto _ : state) {
-    const auto report = routegraph::validation::validate(graph, registry);
-    issues = report.issues.size();
-    benchmark::DoNotOptimize(issues);
-  }
-  state.counters["issues"] = static_cast<double>(issues);
-  state.counters["nodes"] = static_cast<double>(graph.nodes.size());
-}
-BENCHMARK_CAPTURE(BM_ValidateReference, campus, std::string("campus.rgx"))->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ValidateReference, office_floor, std::string("office-floor.rgx"))->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ValidateReference, symmetric_wing, std::string("symmetric-wing.rgx"))
-    ->Unit(benchmark::kMicrosecond);
-
-// Every built-in check on a k x k grid (argument: k).
-void BM_ValidateGrid(benchmark::State& state) {
-  const model::Graph& graph = grid(static_cast<std::size_t>(state.range(0)));
+// Every built-in check on `graph`, counting issues, nodes and corridors.
+void run_validation(benchmark::State& state, const model::Graph& graph) {
   const routegraph::validation::Registry registry = routegraph::validation::builtin_registry();
   std::size_t issues = 0;
   for (auto _ : state) {
@@ -111,6 +87,25 @@ void BM_ValidateGrid(benchmark::State& state) {
   state.counters["issues"] = static_cast<double>(issues);
   state.counters["nodes"] = static_cast<double>(graph.nodes.size());
   state.counters["corridors"] = static_cast<double>(graph.corridors.size());
+}
+
+// Every built-in check on one reference graph (graph read once, outside the timing).
+void BM_ValidateReference(benchmark::State& state, const std::string& name) {
+  const std::filesystem::path path = reference_graph(name);
+  if (!std::filesystem::exists(path)) {
+    state.SkipWithError(("missing " + path.string()).c_str());
+    return;
+  }
+  run_validation(state, io::read_graph(path));
+}
+BENCHMARK_CAPTURE(BM_ValidateReference, campus, std::string("campus.rgx"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ValidateReference, office_floor, std::string("office-floor.rgx"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ValidateReference, symmetric_wing, std::string("symmetric-wing.rgx"))
+    ->Unit(benchmark::kMicrosecond);
+
+// Every built-in check on a k x k grid (argument: k).
+void BM_ValidateGrid(benchmark::State& state) {
+  run_validation(state, grid(static_cast<std::size_t>(state.range(0))));
 }
 BENCHMARK(BM_ValidateGrid)->Arg(30)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ValidateGrid)->Arg(100)->Iterations(3)->Unit(benchmark::kMillisecond);
