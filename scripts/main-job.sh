@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The main job on the bundled graphs: validate, summarise, picture, localize a drive, write a report.
+# The main job: validate, summarise and picture the bundled graphs, localize a simulated drive,
+# import a real building from ../shared/data and localize its recorded drive; write a report.
 # Usage: scripts/main-job.sh [OUT_DIR]   (needs a built ./build/editor-cli/routegraph)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -41,6 +42,25 @@ trap 'rm -f "$tmp_report"' EXIT
   echo
   echo "Trace: [campus-drive.trace.csv](campus-drive.trace.csv); picture: [campus-drive.svg](campus-drive.svg)"
   echo
+  drives=${ROUTEGRAPH_SHARED_DATA:-../shared/data}/drives
+  if [ -f "$drives/csail-corrected.log.gz" ] && [ -f "$drives/mit-csail.clf" ]; then
+    echo "## A real building: MIT CSAIL"
+    echo
+    echo "Graph imported from the corrected trajectory, validated, then the robot's recorded raw"
+    echo "odometry (mit-csail.clf) localized on it and scored against the corrected poses:"
+    echo
+    echo '```'
+    "$rg" import trajectory "$drives/csail-corrected.log.gz" -o "$out/csail-imported.rgx" --name csail | tail -n 4
+    "$rg" validate "$out/csail-imported.rgx" | tail -n 2
+    "$rg" check "$out/csail-imported.rgx" "$drives/mit-csail.clf" --truth "$drives/csail-corrected.log.gz" \
+          --pair scans --json "$out/csail-check.json" --svg "$out/csail-error.svg" --map-svg "$out/csail-map.svg" || true
+    echo '```'
+    echo
+    echo "Results: [csail-check.json](csail-check.json); error over time: [csail-error.svg](csail-error.svg);"
+    echo "map: [csail-map.svg](csail-map.svg). See docs/evaluation.md for why real exploration drives"
+    echo "localize poorly on automatically made graphs."
+    echo
+  fi
 } > "$tmp_report"
 mv "$tmp_report" "$report"
 trap - EXIT
