@@ -30,8 +30,9 @@ struct LocalizerOptions {
   /// On delta d = max(0, |d - l| - length_slack_m) / l (relative length error of a corridor).
   Sigmoid length{0.30, 0.06};
   /// Metres subtracted from |d - l| first: where the generalizer places a corner is uncertain by
-  /// about a corridor's width, which matters on 3 m corridors and not on 100 m ones.
-  double length_slack_m = 2.0;
+  /// about half a corridor's width, which matters on 3 m corridors and not on 100 m ones. (2 m
+  /// let the short corridors of graphs made from real drives all match any short segment.)
+  double length_slack_m = 1.0;
   /// On delta alpha in degrees (turn angle of the corner vs the junction's).
   Sigmoid angle{40.0, 7.0};
   /// How far a hypothesis may overshoot its corridor's end before it is punished: a corner is
@@ -52,7 +53,8 @@ struct LocalizerOptions {
   double phantom_factor = 0.1;
   /// Metres: corridors shorter than this may be driven through inside one detected corner
   /// (chamfered corners, jogs), and two corners this close may be one junction (wide turns).
-  double short_corridor_m = 6.0;
+  /// 4 m: jogs are 3-4 m; 6 m chained through the knots of 4-6 m corridors of real buildings.
+  double short_corridor_m = 4.0;
   /// Junctions joined into one detected corner at most.
   int max_chain = 3;
   /// Share of the belief kept uniform over all junctions, so that the belief can move when
