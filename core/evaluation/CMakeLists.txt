@@ -1,4 +1,3 @@
 rg_add_module(evaluation
-  SOURCES src/evaluate.cpp src/pairing.cpp src/text_lines.cpp src/report.cpp
-  PUBLIC_DEPS routegraph::localization routegraph::drives routegraph::model
-  PRIVATE_DEPS ZLIB::ZLIB)
+  SOURCES src/evaluate.cpp src/pairing.cpp src/report.cpp
+  PUBLIC_DEPS routegraph::localization routegraph::drives routegraph::model)

@@ -8,7 +8,7 @@
 
 #include "routegraph/error.hpp"
 
-namespace routegraph::drives::detail {
+namespace routegraph::drives {
 
 bool is_gzip(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -58,6 +58,10 @@ bool LineSource::next(std::string& line) {
   ++line_number_;
   return true;
 }
+
+}  // namespace routegraph::drives
+
+namespace routegraph::drives::detail {
 
 std::vector<std::string_view> split_whitespace(std::string_view line) {
   std::vector<std::string_view> tokens;

@@ -1,6 +1,6 @@
 #pragma once
-// Internal: line-by-line reading of plain or gzip-compressed text through zlib, and the
-// small parsing helpers shared by the CARMEN and CSV readers.
+// Internal: the small parsing helpers shared by the CARMEN and CSV readers (line reading is
+// public: routegraph/drives/line_source.hpp).
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -8,35 +8,12 @@
 #include <vector>
 
 #include "routegraph/drives/drive.hpp"
+#include "routegraph/drives/line_source.hpp"
 
 namespace routegraph::drives::detail {
 
-/// Reads a file line by line; gzip is detected by its magic bytes (1f 8b).
-class LineSource {
- public:
-  /// Throws InputError if the file cannot be opened.
-  explicit LineSource(const std::filesystem::path& path);
-  ~LineSource();
-  LineSource(const LineSource&) = delete;
-  LineSource& operator=(const LineSource&) = delete;
-
-  /// Next line without its line break; false at the end. Throws InputError (naming the line)
-  /// if the gzip stream is truncated or corrupt.
-  bool next(std::string& line);
-  int line_number() const { return line_number_; }
-  bool compressed() const { return compressed_; }
-  const std::string& name() const { return name_; }
-
- private:
-  void* file_ = nullptr;  // gzFile, kept opaque so that zlib stays out of the other sources
-  std::string name_;
-  bool compressed_ = false;
-  int line_number_ = 0;
-  std::vector<char> buffer_;
-};
-
-/// True if the file starts with the gzip magic bytes.
-bool is_gzip(const std::filesystem::path& path);
+using drives::is_gzip;
+using drives::LineSource;
 
 /// Whitespace-separated tokens of a line.
 std::vector<std::string_view> split_whitespace(std::string_view line);

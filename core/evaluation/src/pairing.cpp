@@ -7,7 +7,7 @@
 #include <unordered_map>
 
 #include "routegraph/error.hpp"
-#include "text_lines.hpp"
+#include "routegraph/drives/line_source.hpp"
 
 namespace routegraph::evaluation {
 namespace {
@@ -39,7 +39,7 @@ bool number(std::string_view token, double& value) {
 
 /// Every FLASER line of a CARMEN log (other lines skipped).
 std::vector<Scan> read_scans(const std::filesystem::path& path) {
-  detail::TextLines lines(path);
+  drives::LineSource lines(path);
   std::vector<Scan> scans;
   std::string line;
   while (lines.next(line)) {
