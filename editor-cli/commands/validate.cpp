@@ -67,12 +67,15 @@ int run_validate(const ValidateOptions& options, const Context& context) {
   const model::Graph graph = load_graph(options.graph);
   const validation::Options validation_options;
   const validation::Report report = validation::validate(graph, registry, options.checks, validation_options);
-  // The ambiguity summary is extra information: if it fails on a defective graph, the issues
-  // above still are the answer.
-  std::optional<validation::AmbiguityResult> ambiguity;
-  try {
-    ambiguity = validation::analyse_ambiguity(model::Topology(graph), validation_options.ambiguity);
-  } catch (const std::exception&) {
+  // The ambiguity summary is extra information: reuse the checks' analysis; compute it only if
+  // --checks left the ambiguity checks out. If it fails on a defective graph, the issues above
+  // still are the answer.
+  std::optional<validation::AmbiguityResult> ambiguity = report.ambiguity;
+  if (!ambiguity) {
+    try {
+      ambiguity = validation::analyse_ambiguity(model::Topology(graph), validation_options.ambiguity);
+    } catch (const std::exception&) {
+    }
   }
 
   if (options.json) {

@@ -1,6 +1,7 @@
 #include "routegraph/validation/validate.hpp"
 
 #include <exception>
+#include <utility>
 
 namespace routegraph::validation {
 
@@ -39,6 +40,7 @@ Report validate(const model::Graph& graph, const Registry& registry, const std::
       failed("unknown exception");
     }
   }
+  report.ambiguity = std::move(context.computed_ambiguity());
   for (const Issue& issue : report.issues) {
     switch (issue.severity) {
       case Severity::error: ++report.errors; break;

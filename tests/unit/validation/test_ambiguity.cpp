@@ -5,6 +5,7 @@
 #include "routegraph/error.hpp"
 #include "routegraph/model/topology.hpp"
 #include "routegraph/validation/ambiguity.hpp"
+#include "routegraph/validation/validate.hpp"
 
 using namespace testgraphs;
 using routegraph::model::Topology;
@@ -133,4 +134,16 @@ TEST(Ambiguity, ChecksReportJunctionsAndSummary) {
   const auto clean = issues(asymmetric_wings(), "ambiguity.*");
   ASSERT_EQ(clean.size(), 1u);
   EXPECT_THAT(clean[0].message, testing::EndsWith("/12/12 of 12 junctions"));
+}
+
+// validate() hands the ambiguity checks' analysis to its caller, so that a summary does not
+// need a second analysis; without those checks there is none.
+TEST(Ambiguity, ReportCarriesTheChecksAnalysis) {
+  const Graph g = symmetric_wings();
+  const auto with = routegraph::validation::validate(g, "ambiguity.*");
+  ASSERT_TRUE(with.ambiguity);
+  EXPECT_EQ(with.ambiguity->junctions, analyse_ambiguity(Topology(g)).junctions);
+  EXPECT_THAT(with.ambiguity->unique_after, testing::ElementsAre(0u, 0u, 0u));
+  const auto without = routegraph::validation::validate(g, "topology.*");
+  EXPECT_FALSE(without.ambiguity);
 }

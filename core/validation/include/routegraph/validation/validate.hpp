@@ -42,6 +42,8 @@ class CheckContext {
   /// analyse_ambiguity(topology, options.ambiguity), computed on first use and shared by the
   /// checks of one validate() run. Throws ContractError like analyse_ambiguity.
   const AmbiguityResult& ambiguity() const;
+  /// The analysis if a check computed it in this run (moved out by validate() into Report).
+  std::optional<AmbiguityResult>& computed_ambiguity() const { return ambiguity_; }
 
  private:
   std::vector<Issue>& sink_;
@@ -78,6 +80,9 @@ struct Report {
   std::vector<Issue> issues;         ///< in check order, then element order
   std::vector<std::string> checks_run;
   std::size_t errors = 0, warnings = 0, infos = 0;
+  /// The junction ambiguity analysis, if a selected check needed it (so callers that also want
+  /// the summary need not compute it again); nullopt otherwise or if it failed.
+  std::optional<AmbiguityResult> ambiguity;
   bool has_errors() const noexcept { return errors > 0; }
 };
 
