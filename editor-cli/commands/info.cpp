@@ -3,6 +3,7 @@
 #include <numeric>
 
 #include "commands/commands.hpp"
+#include "routegraph/model/disjoint_sets.hpp"
 #include "routegraph/model/topology.hpp"
 
 namespace routegraph::cli {
@@ -15,19 +16,9 @@ struct InfoOptions {
 
 // Weakly connected components of the topology (isolated nodes count as one each).
 std::size_t weak_components(const model::Topology& topology) {
-  std::vector<std::size_t> parent(topology.node_count());
-  std::iota(parent.begin(), parent.end(), std::size_t{0});
-  const auto root = [&](std::size_t n) {
-    while (parent[n] != n) n = parent[n] = parent[parent[n]];
-    return n;
-  };
+  model::DisjointSets sets(topology.node_count());
   std::size_t components = topology.node_count();
-  for (const model::DirectedCorridor& c : topology.corridors()) {
-    const std::size_t a = root(c.from), b = root(c.to);
-    if (a == b) continue;
-    parent[a] = b;
-    --components;
-  }
+  for (const model::DirectedCorridor& c : topology.corridors()) components -= sets.unite(c.from, c.to) ? 1 : 0;
   return components;
 }
 

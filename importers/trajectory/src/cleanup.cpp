@@ -3,6 +3,7 @@
 #include <numeric>
 
 #include "planar_builder.hpp"
+#include "routegraph/model/disjoint_sets.hpp"
 
 namespace routegraph::importers::detail {
 namespace {
@@ -99,14 +100,10 @@ bool remove_short_corridors(PlanarGraph& graph, double min_length) {
 
 std::size_t keep_largest_component(PlanarGraph& graph) {
   const std::size_t count = graph.nodes().size();
-  std::vector<std::size_t> parent(count);
-  std::iota(parent.begin(), parent.end(), std::size_t{0});
-  auto root = [&](std::size_t n) {
-    while (parent[n] != n) n = parent[n] = parent[parent[n]];
-    return n;
-  };
+  model::DisjointSets sets(count);
+  const auto root = [&](std::size_t n) { return sets.find(n); };
   for (const PlanarCorridor& c : graph.corridors())
-    if (c.alive) parent[root(c.a)] = root(c.b);
+    if (c.alive) sets.unite(c.a, c.b);
   std::vector<std::size_t> size(count, 0);
   for (std::size_t n = 0; n < count; ++n)
     if (graph.nodes()[n].alive) ++size[root(n)];

@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "checks.hpp"
+#include "routegraph/model/disjoint_sets.hpp"
 
 namespace routegraph::validation::checks {
 namespace {
@@ -38,15 +39,10 @@ Components relabel(const std::vector<std::uint32_t>& raw) {
 }
 
 Components weak_components(const model::Topology& topology) {
-  std::vector<std::uint32_t> parent(topology.node_count());
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto root = [&](std::uint32_t n) {
-    while (parent[n] != n) n = parent[n] = parent[parent[n]];  // path halving
-    return n;
-  };
-  for (const model::DirectedCorridor& c : topology.corridors()) parent[root(c.from)] = root(c.to);
-  std::vector<std::uint32_t> raw(parent.size());
-  for (std::uint32_t n = 0; n < parent.size(); ++n) raw[n] = root(n);
+  model::DisjointSets sets(topology.node_count());
+  for (const model::DirectedCorridor& c : topology.corridors()) sets.unite(c.from, c.to);
+  std::vector<std::uint32_t> raw(topology.node_count());
+  for (std::uint32_t n = 0; n < raw.size(); ++n) raw[n] = static_cast<std::uint32_t>(sets.find(n));
   return relabel(raw);
 }
 
