@@ -42,10 +42,8 @@ struct TopologySize {
   }
 };
 
-// Argument: wanted number of ordinary junctions; the grid side is chosen to come nearest.
-// items/s: junctions (ordinary and turn) built per second.
-void BM_TopologyBuild(benchmark::State& state) {
-  const model::Graph& graph = grid(grid_side_for_junctions(static_cast<std::size_t>(state.range(0))));
+// Builds the Topology of `graph` once per iteration; reports and returns its size.
+TopologySize build_topologies(benchmark::State& state, const model::Graph& graph) {
   TopologySize size;
   for (auto _ : state) {
     model::Topology topology(graph);
@@ -53,6 +51,13 @@ void BM_TopologyBuild(benchmark::State& state) {
     size = TopologySize(topology);
   }
   size.report(state);
+  return size;
+}
+
+// Argument: wanted number of ordinary junctions; the grid side is chosen to come nearest.
+// items/s: junctions (ordinary and turn) built per second.
+void BM_TopologyBuild(benchmark::State& state) {
+  const TopologySize size = build_topologies(state, grid(grid_side_for_junctions(static_cast<std::size_t>(state.range(0)))));
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(size.junctions + size.turn_junctions));
 }
 BENCHMARK(BM_TopologyBuild)->Arg(1'000)->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
@@ -60,14 +65,7 @@ BENCHMARK(BM_TopologyBuild)->Arg(1'000'000)->Iterations(3)->Unit(benchmark::kMil
 
 // The other engineer's case: a 1e5-node grid (316 x 316, about 1.2e6 junctions).
 void BM_TopologyBuildGridSide(benchmark::State& state) {
-  const model::Graph& graph = grid(static_cast<std::size_t>(state.range(0)));
-  TopologySize size;
-  for (auto _ : state) {
-    model::Topology topology(graph);
-    benchmark::DoNotOptimize(topology.junctions().data());
-    size = TopologySize(topology);
-  }
-  size.report(state);
+  build_topologies(state, grid(static_cast<std::size_t>(state.range(0))));
 }
 BENCHMARK(BM_TopologyBuildGridSide)->Arg(316)->Iterations(3)->Unit(benchmark::kMillisecond);
 
