@@ -1,7 +1,7 @@
 # The routegraph executable: main.cpp, shared helpers in common.cpp, one file per subcommand in
 # commands/ (each registered explicitly in main.cpp, declared in commands/commands.hpp).
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-add_executable(routegraph main.cpp common.cpp progress.cpp ${command_sources})
+add_executable(routegraph main.cpp common.cpp progress.cpp trace_picture.cpp ${command_sources})
 target_include_directories(routegraph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(routegraph PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(routegraph PRIVATE ROUTEGRAPH_VERSION="${PROJECT_VERSION}")

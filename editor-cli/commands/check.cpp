@@ -6,6 +6,7 @@
 
 #include "commands/commands.hpp"
 #include "progress.hpp"
+#include "trace_picture.hpp"
 #include "routegraph/drives/reader.hpp"
 #include "routegraph/evaluation/pairing.hpp"
 #include "routegraph/evaluation/report.hpp"
@@ -137,16 +138,11 @@ void print_summary(const Run& r) {
 
 std::string map_svg(const model::Graph& graph, const Run& r) {
   io::SvgOptions svg;
-  const model::Vec2 gap(std::numeric_limits<double>::quiet_NaN(), 0.0);
   io::SvgOverlay truth{"truth", "ground truth", {}, "#1f77b4", 1.5};
-  io::SvgOverlay estimate{"estimate", "localized estimate", {}, "#d62728", 2.0};
+  io::SvgOverlay estimate = estimate_overlay();
   for (const auto& row : r.all.rows) {
     truth.points.push_back({row.truth.x, row.truth.y});
-    const auto& trace_row = r.trace.rows[row.row];
-    const bool jump = !estimate.points.empty() && std::isfinite(estimate.points.back().x()) && trace_row.localized &&
-                      (trace_row.estimate->position - estimate.points.back()).norm() > 10.0;
-    if (jump || !trace_row.localized) estimate.points.push_back(gap);
-    if (trace_row.localized) estimate.points.push_back(trace_row.estimate->position);
+    add_estimate(estimate, r.trace.rows[row.row]);
   }
   svg.overlays = {std::move(truth), std::move(estimate)};
   return io::write_svg(graph, svg);

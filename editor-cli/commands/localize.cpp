@@ -6,6 +6,7 @@
 
 #include "commands/commands.hpp"
 #include "progress.hpp"
+#include "trace_picture.hpp"
 #include "routegraph/drives/reader.hpp"
 #include "routegraph/io/formats.hpp"
 #include "routegraph/localization/trace.hpp"
@@ -23,19 +24,8 @@ struct LocalizeOptions {
 
 std::string svg_of_trace(const model::Graph& graph, const localization::Trace& trace) {
   io::SvgOptions svg;
-  io::SvgOverlay estimate{"estimate", "localized estimate", {}, "#d62728", 2.5};
-  const model::Vec2 gap(std::numeric_limits<double>::quiet_NaN(), 0.0);
-  constexpr double kJumpM = 10.0;  // the belief moved elsewhere: do not draw a line across the map
-  for (const auto& row : trace.rows) {
-    if (!row.localized) {
-      estimate.points.push_back(gap);
-      continue;
-    }
-    const model::Vec2& p = row.estimate->position;
-    if (!estimate.points.empty() && std::isfinite(estimate.points.back().x()) && (p - estimate.points.back()).norm() > kJumpM)
-      estimate.points.push_back(gap);
-    estimate.points.push_back(p);
-  }
+  io::SvgOverlay estimate = estimate_overlay();
+  for (const auto& row : trace.rows) add_estimate(estimate, row);
   svg.overlays.push_back(std::move(estimate));
   return io::write_svg(graph, svg);
 }
