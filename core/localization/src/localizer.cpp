@@ -17,6 +17,9 @@ double angle_difference_deg(double a, double b) {
 
 double wrap_deg(double a) { return model::wrap_angle(a * std::numbers::pi / 180.0) * 180.0 / std::numbers::pi; }
 
+// Places whose directions of travel differ by more than this are different estimates.
+constexpr double kSameDirectionDeg = 60.0;
+
 }  // namespace
 
 // Collects candidate hypotheses, keeping per junction the one with the largest weight (the
@@ -270,6 +273,13 @@ std::vector<RouteLocalizer::Weighted> RouteLocalizer::place_hypotheses() const {
   return places;
 }
 
+double RouteLocalizer::heading_at(const Estimate& e) const {
+  const model::Vec2 ahead = topology_.point_at(e.corridor, e.offset + 0.5);
+  const model::Vec2 behind = topology_.point_at(e.corridor, e.offset - 0.5);
+  const model::Vec2 d = ahead - behind;
+  return std::atan2(d.y(), d.x()) * 180.0 / std::numbers::pi;
+}
+
 std::vector<Estimate> RouteLocalizer::alternatives(std::size_t k) const {
   std::vector<Estimate> result;
   if (k == 0 || committed_ < 2) return result;
@@ -279,11 +289,18 @@ std::vector<Estimate> RouteLocalizer::alternatives(std::size_t k) const {
     if (taken[i]) continue;
     Estimate best = places[i].estimate;
     double confidence = 0.0;
+    const double best_heading = heading_at(best);
     for (std::size_t m = i; m < places.size(); ++m) {
       const Estimate& other = places[m].estimate;
-      if (taken[m] || other.corridor != best.corridor) continue;
-      if (best.offset_known != other.offset_known) continue;
-      if (best.offset_known && std::abs(other.offset - best.offset) > options_.same_place_m) continue;
+      if (taken[m] || best.offset_known != other.offset_known) continue;
+      if (best.offset_known) {
+        // One place: near in the plane and driven the same way, whichever corridor of a
+        // junction's area it is counted on.
+        if ((other.position - best.position).norm() > options_.same_place_m) continue;
+        if (angle_difference_deg(heading_at(other), best_heading) > kSameDirectionDeg) continue;
+      } else if (other.corridor != best.corridor) {
+        continue;
+      }
       taken[m] = true;
       confidence += other.confidence;
     }

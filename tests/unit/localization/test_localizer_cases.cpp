@@ -192,20 +192,37 @@ TEST(RouteLocalizerCases, NoHypothesisEverDropsToZero) {
 TEST(RouteLocalizerCases, AlternativesAreDistinctAndOrdered) {
   const auto graph = reference_graph("symmetric-wing.rgx");
   const model::Topology topology(graph);
-  const auto sim = simulation::simulate(topology, simulation::random_walk(topology, 120.0, 5), {}, {}, 5);
+  const auto sim = simulation::simulate(topology, simulation::random_walk(topology, 300.0, 5), {}, {}, 5);
   localization::RouteLocalizer localizer(topology);
   EXPECT_FALSE(localizer.estimate());  // nothing known before the first corner
-  for (const auto& sample : sim.drive.samples) localizer.add(sample);
-  const auto top = localizer.alternatives(5);
-  ASSERT_FALSE(top.empty());
-  for (std::size_t i = 1; i < top.size(); ++i) {
-    EXPECT_GE(top[i - 1].confidence, top[i].confidence);
-    for (std::size_t k = 0; k < i; ++k)
-      EXPECT_FALSE(top[k].corridor == top[i].corridor && std::abs(top[k].offset - top[i].offset) < 5.0);
+  // Direction of travel at an estimate, degrees.
+  const auto heading = [&](const localization::Estimate& e) {
+    const model::Vec2 d = topology.point_at(e.corridor, e.offset + 0.5) - topology.point_at(e.corridor, e.offset - 0.5);
+    return std::atan2(d.y(), d.x()) * 180.0 / M_PI;
+  };
+  std::size_t checked = 0;
+  for (std::size_t s = 0; s < sim.drive.samples.size(); ++s) {
+    localizer.add(sim.drive.samples[s]);
+    if (s % 20 != 0) continue;
+    const auto top = localizer.alternatives(5);
+    if (top.empty()) continue;
+    ++checked;
+    double total = top.front().confidence;
+    for (std::size_t i = 1; i < top.size(); ++i) {
+      EXPECT_GE(top[i - 1].confidence, top[i].confidence);
+      total += top[i].confidence;
+      // One place is one alternative, whichever corridor of a junction area it is counted on:
+      // two alternatives are farther apart than same_place_m or driven in different directions.
+      for (std::size_t k = 0; k < i; ++k) {
+        if (!top[k].offset_known || !top[i].offset_known) continue;
+        const double turn = std::abs(std::remainder(heading(top[k]) - heading(top[i]), 360.0));
+        EXPECT_FALSE((top[k].position - top[i].position).norm() <= 5.0 && turn <= 60.0)
+            << "sample " << s << ": alternatives " << k << " and " << i;
+      }
+    }
+    EXPECT_LE(total, 1.0 + 1e-9);
   }
-  double total = 0.0;
-  for (const auto& e : top) total += e.confidence;
-  EXPECT_LE(total, 1.0 + 1e-9);
+  EXPECT_GT(checked, 50u);
   localizer.reset();
   EXPECT_FALSE(localizer.estimate());
 }

@@ -67,7 +67,8 @@ struct LocalizerOptions {
   double prune_ratio = 1e-5;
   /// Confidence at or above which an estimate counts as localized.
   double confident = 0.5;
-  /// Metres: hypotheses on the same corridor within this distance add up in the confidence.
+  /// Metres: places this close in the plane whose directions of travel agree within 60 deg are
+  /// one place (on whichever corridors), and their weights add up in the confidence.
   double same_place_m = 5.0;
 };
 
@@ -93,7 +94,7 @@ class RouteLocalizer {
 
   /// Best estimate now; nullopt before the first corner gives the belief any shape.
   std::optional<Estimate> estimate() const;
-  /// Up to k estimates on distinct corridors, best first.
+  /// Up to k estimates at distinct places (see LocalizerOptions::same_place_m), best first.
   std::vector<Estimate> alternatives(std::size_t k) const;
   /// Back to the uniform belief (global localization).
   void reset();
@@ -135,6 +136,7 @@ class RouteLocalizer {
   double undershoot_fit(double offset, double length) const;
   double overshoot_fit(double offset, double length, double allowance) const;
   double corner_delay() const;
+  double heading_at(const Estimate& e) const;  // degrees, direction of travel at the estimate
   void normalise(Belief& belief) const;
   void commit_confirmed_corners();
   const Belief& tentative() const;
