@@ -20,6 +20,7 @@ struct ImportOptions {
   bool force = false;
   bool skip_bad_lines = false;
   importers::TrajectoryOptions trajectory;
+  std::string corner_finder = "generalizer";
 };
 
 /// What one importer made: the graph and its kind-specific report lines (label, value).
@@ -32,8 +33,13 @@ Imported import_trajectory(const ImportOptions& options) {
   drives::ReadOptions read;
   read.skip_bad_lines = options.skip_bad_lines;
   const drives::Drive drive = drives::read_drive(options.input, read);
+  importers::TrajectoryOptions trajectory = options.trajectory;
+  trajectory.corners = options.corner_finder == "simplify" ? importers::TrajectoryCorners::simplify
+                                                           : importers::TrajectoryCorners::generalizer;
   importers::TrajectoryReport report;
-  Imported result{importers::graph_from_trajectory(drive, options.trajectory, &report)};
+  Imported result{importers::graph_from_trajectory(drive, trajectory, &report)};
+  result.report["corner_finder"] = options.corner_finder;
+  result.report["merge_radius_m"] = importers::merge_radius(trajectory);
   result.report["samples"] = report.samples;
   result.report["skipped_lines"] = drive.skipped_lines;
   result.report["legs"] = report.legs;
@@ -130,14 +136,19 @@ Registration register_import(CLI::App& app, const Context& context) {
         sub.add_option("--report-json", o.report_json, "also write the import report as JSON to FILE");
         sub.add_flag("--force", o.force, "write the graph even with error-level validation issues");
         auto* group = sub.add_option_group("trajectory", "options of the trajectory kind");
+        group->add_option("--corners", o.corner_finder,
+                          "corner finder: generalizer (the localizer's route generalizer, default) or simplify "
+                          "(Douglas-Peucker, then gentle bends removed)")
+            ->check(CLI::IsMember({"generalizer", "simplify"}));
         group->add_option("--merge-radius", o.trajectory.merge_radius_m,
-                          "metres: closer points are one node, closer to a corridor lie on it (default 2.5)")
+                          "metres: closer points are one node, closer to a corridor lie on it "
+                          "(default 1.5 with generalizer corners, 2.5 with simplify)")
             ->check(positive_metres());
         group->add_option("--min-corner-deg", o.trajectory.min_corner_deg,
                           "degrees: smaller bends are corridor geometry, not corners (default 30)")
             ->check(CLI::Range(1.0, 179.0));
         group->add_option("--min-length", o.trajectory.min_length_m,
-                          "metres: shorter corridors are dropped or contracted (default 3)")
+                          "metres, simplify corners: shorter corridors are dropped or contracted (default 3)")
             ->check(positive_metres());
         group->add_option("--default-width", o.trajectory.default_width_m,
                           "metres: width of corridors without side readings (default 2)")

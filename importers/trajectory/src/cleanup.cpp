@@ -35,7 +35,10 @@ bool merge_close_nodes(PlanarGraph& graph) {
 // A corridor passing within the radius of a node is split there (a corner or junction on it).
 bool route_through_nodes(PlanarGraph& graph) {
   bool changed = false;
-  for (std::size_t c = 0; c < graph.corridors().size(); ++c) {
+  // Only the corridors there when the pass began: the halves of a split wait for the next
+  // round, so that a pass always ends (kMaxRounds bounds the rounds).
+  const std::size_t existing = graph.corridors().size();
+  for (std::size_t c = 0; c < existing; ++c) {
     const PlanarCorridor corridor = graph.corridors()[c];
     if (!corridor.alive) continue;
     const Vec2 a = graph.position(corridor.a), b = graph.position(corridor.b);
@@ -48,7 +51,7 @@ bool route_through_nodes(PlanarGraph& graph) {
       if (s > 0.0 && s < 1.0 && d < best) best = d, on = n;
     }
     if (on == SIZE_MAX) continue;
-    graph.split(c, on);  // appends the two halves, which this loop visits later
+    graph.split(c, on);
     changed = true;
   }
   return changed;
@@ -57,8 +60,9 @@ bool route_through_nodes(PlanarGraph& graph) {
 // Corridors that cross without a node get one at the crossing.
 bool node_every_crossing(PlanarGraph& graph) {
   bool changed = false;
-  for (std::size_t c = 0; c < graph.corridors().size(); ++c) {
-    for (std::size_t d = c + 1; d < graph.corridors().size(); ++d) {
+  const std::size_t existing = graph.corridors().size();  // as in route_through_nodes
+  for (std::size_t c = 0; c < existing; ++c) {
+    for (std::size_t d = c + 1; d < existing; ++d) {
       const PlanarCorridor x = graph.corridors()[c], y = graph.corridors()[d];
       if (!x.alive) break;
       if (!y.alive || x.a == y.a || x.a == y.b || x.b == y.a || x.b == y.b) continue;
@@ -76,13 +80,15 @@ bool node_every_crossing(PlanarGraph& graph) {
   return changed;
 }
 
-// Corridors shorter than min_length: a dead-end stub is dropped, anything else contracted.
-bool remove_short_corridors(PlanarGraph& graph, double min_length) {
+// Corridors shorter than min_length: a dead-end stub is dropped, anything else contracted
+// if `contract`.
+bool remove_short_corridors(PlanarGraph& graph, double min_length, bool contract) {
   bool changed = false;
   for (std::size_t c = 0; c < graph.corridors().size(); ++c) {
     const PlanarCorridor corridor = graph.corridors()[c];
     if (!corridor.alive || graph.length(c) >= min_length) continue;
     const bool a_end = graph.degree(corridor.a) == 1, b_end = graph.degree(corridor.b) == 1;
+    if (!a_end && !b_end && !contract) continue;
     if (a_end || b_end) {
       graph.remove_corridor(c);
       if (a_end) graph.kill_node(corridor.a);
@@ -120,12 +126,12 @@ std::size_t keep_largest_component(PlanarGraph& graph) {
 
 }  // namespace
 
-std::size_t clean_up(PlanarGraph& graph, double min_length) {
+std::size_t clean_up(PlanarGraph& graph, const CleanUpPasses& passes) {
   for (int round = 0; round < kMaxRounds; ++round) {
     bool changed = merge_close_nodes(graph);
-    changed |= route_through_nodes(graph);
-    changed |= node_every_crossing(graph);
-    changed |= remove_short_corridors(graph, min_length);
+    if (passes.route_through_nodes) changed |= route_through_nodes(graph);
+    if (passes.node_every_crossing) changed |= node_every_crossing(graph);
+    changed |= remove_short_corridors(graph, passes.min_length, passes.contract_short_corridors);
     if (!changed) break;
   }
   return graph.nodes().empty() ? 0 : keep_largest_component(graph);

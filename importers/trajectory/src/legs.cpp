@@ -1,7 +1,10 @@
 #include "legs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+
+#include "routegraph/localization/generalizer.hpp"
 
 #include "routegraph/error.hpp"
 
@@ -88,6 +91,36 @@ std::vector<Leg> straight_legs(const std::vector<PathPoint>& path, const Traject
     }
   }
 
+  std::vector<Leg> legs;
+  for (std::size_t k = 0; k + 1 < vertices.size(); ++k) legs.push_back({vertices[k], vertices[k + 1]});
+  return legs;
+}
+
+std::vector<Leg> generalized_legs(const drives::Drive& drive, const std::vector<PathPoint>& path,
+                                  const TrajectoryOptions& options) {
+  if (path.size() < 2) return {};
+  localization::RouteGeneralizer generalizer(options.generalizer);
+  std::vector<double> odometer(drive.samples.size(), 0.0);  // as the generalizer counts it
+  for (std::size_t i = 0; i < drive.samples.size(); ++i) {
+    generalizer.add(drive.samples[i]);
+    if (i > 0)
+      odometer[i] = odometer[i - 1] + std::hypot(drive.samples[i].x - drive.samples[i - 1].x,
+                                                 drive.samples[i].y - drive.samples[i - 1].y);
+  }
+  std::vector<std::size_t> vertices{0};
+  std::vector<localization::Corner> corners = generalizer.corners();
+  // The volatile last corner is as final as it gets when the drive ends.
+  if (const auto last = generalizer.current(); last && !last->first) corners.push_back(*last);
+  for (std::size_t k = 1; k < corners.size(); ++k) {  // corners[0] is the start of the drive
+    const auto sample = static_cast<std::size_t>(
+        std::lower_bound(odometer.begin(), odometer.end(), corners[k].odometer_m) - odometer.begin());
+    const auto at = static_cast<std::size_t>(
+        std::lower_bound(path.begin(), path.end(), sample,
+                         [](const PathPoint& p, std::size_t s) { return p.sample < s; }) -
+        path.begin());
+    if (at > vertices.back() && at + 1 < path.size()) vertices.push_back(at);
+  }
+  vertices.push_back(path.size() - 1);
   std::vector<Leg> legs;
   for (std::size_t k = 0; k + 1 < vertices.size(); ++k) legs.push_back({vertices[k], vertices[k + 1]});
   return legs;

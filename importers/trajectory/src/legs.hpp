@@ -28,4 +28,10 @@ std::vector<PathPoint> resample(const drives::Drive& drive, double step_m);
 /// leg stays within max_leg_deviation_m. Empty for fewer than 2 points.
 std::vector<Leg> straight_legs(const std::vector<PathPoint>& path, const TrajectoryOptions& options);
 
+/// The legs between the corners that the localizer's own route generalizer finds on the drive
+/// (options.generalizer), each corner moved to the first resampled pose at or after it.
+/// Empty for fewer than 2 points.
+std::vector<Leg> generalized_legs(const drives::Drive& drive, const std::vector<PathPoint>& path,
+                                  const TrajectoryOptions& options);
+
 }  // namespace routegraph::importers::detail

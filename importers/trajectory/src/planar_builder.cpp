@@ -145,4 +145,55 @@ void PlanarGraph::add_leg(const Vec2& p, const Vec2& q) {
   for (std::size_t k = 0; k + 1 < chain.size(); ++k) connect(chain[k], chain[k + 1]);
 }
 
+PlanarGraph graph_of_corners(const std::vector<Vec2>& corners, double merge_radius) {
+  // Greedy clustering in driving order, then one pass that moves every corner to its nearest
+  // mean (the early means were made of few corners) and recomputes the means.
+  std::vector<Vec2> sums;
+  std::vector<double> counts;
+  std::vector<std::size_t> cluster_of(corners.size());
+  const auto nearest = [&](const Vec2& p) {
+    std::size_t best = SIZE_MAX;
+    double best_distance = merge_radius;
+    for (std::size_t k = 0; k < sums.size(); ++k) {
+      if (counts[k] == 0.0) continue;
+      const double d = (sums[k] / counts[k] - p).norm();
+      if (d < best_distance) best_distance = d, best = k;
+    }
+    return best;
+  };
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    std::size_t k = nearest(corners[i]);
+    if (k == SIZE_MAX) {
+      sums.push_back(Vec2(0.0, 0.0));
+      counts.push_back(0.0);
+      k = sums.size() - 1;
+    }
+    sums[k] += corners[i];
+    counts[k] += 1.0;
+    cluster_of[i] = k;
+  }
+  std::vector<Vec2> means(sums.size());
+  for (std::size_t k = 0; k < sums.size(); ++k) means[k] = sums[k] / counts[k];
+  std::fill(sums.begin(), sums.end(), Vec2(0.0, 0.0));
+  std::fill(counts.begin(), counts.end(), 0.0);
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    std::size_t best = cluster_of[i];
+    for (std::size_t k = 0; k < means.size(); ++k)
+      if ((means[k] - corners[i]).norm() < (means[best] - corners[i]).norm()) best = k;
+    cluster_of[i] = best;
+    sums[best] += corners[i];
+    counts[best] += 1.0;
+  }
+
+  PlanarGraph graph(merge_radius);
+  std::vector<std::size_t> node_of(sums.size(), SIZE_MAX);
+  for (std::size_t i = 0; i < corners.size(); ++i) {  // nodes in first-visit order
+    const std::size_t k = cluster_of[i];
+    if (node_of[k] != SIZE_MAX) continue;
+    node_of[k] = graph.add_node(sums[k] / counts[k]);
+  }
+  for (std::size_t i = 0; i + 1 < corners.size(); ++i) graph.connect(node_of[cluster_of[i]], node_of[cluster_of[i + 1]]);
+  return graph;
+}
+
 }  // namespace routegraph::importers::detail

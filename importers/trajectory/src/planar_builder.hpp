@@ -74,10 +74,27 @@ class PlanarGraph {
   std::set<std::pair<std::size_t, std::size_t>> edges_;  // alive node pairs, (min, max)
 };
 
-/// Step 3: merges close nodes, routes corridors through nodes they pass, puts nodes on
-/// crossings and removes corridors shorter than min_length (stubs dropped, others
-/// contracted), until nothing changes; then keeps the largest connected component.
-/// Returns how many nodes were dropped with smaller components.
-std::size_t clean_up(PlanarGraph& graph, double min_length);
+/// Step 2 for corners that a route generalizer found: the corners (in driving order, with the
+/// start and end of the drive) are clustered, each cluster becomes one node at the mean of its
+/// corners, and consecutive corners' nodes are joined. Unlike add_leg, nodes are means: the
+/// generalizer places one corner at a few tenths of a metre from where it places the same
+/// corner on the next pass, and the mean keeps the junction angles those passes measure.
+PlanarGraph graph_of_corners(const std::vector<Vec2>& corners, double merge_radius);
+
+/// Which passes of step 3 run besides merging close nodes.
+struct CleanUpPasses {
+  bool route_through_nodes = true;    ///< corridors passing within the radius of a node are split there
+  bool node_every_crossing = true;    ///< corridors crossing without a node get one
+  /// Corridors shorter than min_length between two junctions are contracted into one node
+  /// (dead-end stubs shorter than min_length are always dropped).
+  bool contract_short_corridors = true;
+  double min_length = 3.0;            ///< metres
+};
+
+/// Step 3: merges close nodes, drops dead-end stubs shorter than min_length and runs the
+/// selected passes until nothing changes; then keeps
+/// the largest connected component. Returns how many nodes were dropped with smaller
+/// components.
+std::size_t clean_up(PlanarGraph& graph, const CleanUpPasses& passes);
 
 }  // namespace routegraph::importers::detail

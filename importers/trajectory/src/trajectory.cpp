@@ -28,7 +28,7 @@ void check_options(const TrajectoryOptions& o) {
   positive(o.step_m, "step_m");
   positive(o.simplify_tolerance_m, "simplify_tolerance_m");
   positive(o.max_leg_deviation_m, "max_leg_deviation_m");
-  positive(o.merge_radius_m, "merge_radius_m");
+  positive(merge_radius(o), "merge_radius_m");
   positive(o.min_length_m, "min_length_m");
   positive(o.default_width_m, "default_width_m");
   positive(o.max_side_sum_m, "max_side_sum_m");
@@ -135,7 +135,7 @@ void attach_samples(model::Graph& graph, const std::vector<PathPoint>& path, con
     Placement best_place;
     for (std::size_t c = 0; c < lines.size(); ++c) {
       const Placement at = place(path[i].position, lines[c]);
-      if (at.distance >= options.merge_radius_m || std::abs(at.direction.dot(motion.normalized())) < min_cos) continue;
+      if (at.distance >= merge_radius(options) || std::abs(at.direction.dot(motion.normalized())) < min_cos) continue;
       if (!best || at.distance < best_place.distance) best = c, best_place = at;
     }
     if (!best) continue;
@@ -146,7 +146,7 @@ void attach_samples(model::Graph& graph, const std::vector<PathPoint>& path, con
       runs.push_back({*best, sample, sample});
     }
     const double length = model::polyline_length(lines[*best]);
-    const double margin = std::min(options.merge_radius_m, 0.25 * length);
+    const double margin = std::min(merge_radius(options), 0.25 * length);
     const drives::Sample& s = drive.samples[sample];
     if (s.left && s.right && best_place.offset > margin && best_place.offset < length - margin) {
       const double sum = *s.left + *s.right;
@@ -165,15 +165,36 @@ void attach_samples(model::Graph& graph, const std::vector<PathPoint>& path, con
 
 }  // namespace
 
+double merge_radius(const TrajectoryOptions& options) {
+  if (options.merge_radius_m) return *options.merge_radius_m;
+  return options.corners == TrajectoryCorners::generalizer ? 1.5 : 2.5;
+}
+
 model::Graph graph_from_trajectory(const drives::Drive& truth, const TrajectoryOptions& options,
                                    TrajectoryReport* report) {
   check_options(options);
   const std::vector<PathPoint> path = detail::resample(truth, options.step_m);
-  const std::vector<detail::Leg> legs = detail::straight_legs(path, options);
+  const std::vector<detail::Leg> legs = options.corners == TrajectoryCorners::generalizer
+                                            ? detail::generalized_legs(truth, path, options)
+                                            : detail::straight_legs(path, options);
 
-  PlanarGraph planar(options.merge_radius_m);
-  for (const detail::Leg& leg : legs) planar.add_leg(path[leg.first].position, path[leg.last].position);
-  const std::size_t dropped = detail::clean_up(planar, options.min_length_m);
+  PlanarGraph planar(merge_radius(options));
+  if (options.corners == TrajectoryCorners::generalizer) {
+    std::vector<Vec2> corners;
+    for (const detail::Leg& leg : legs) corners.push_back(path[leg.first].position);
+    if (!legs.empty()) corners.push_back(path[legs.back().last].position);
+    planar = detail::graph_of_corners(corners, merge_radius(options));
+  } else {
+    for (const detail::Leg& leg : legs) planar.add_leg(path[leg.first].position, path[leg.last].position);
+  }
+  // Generalizer corners keep the legs as driven: a node where two legs cross, or where a leg
+  // passes a corner, or a contracted short leg would be a junction at which the robot never
+  // turned (and detects no corner), which the localizer then has to consider everywhere.
+  detail::CleanUpPasses passes;
+  passes.min_length = options.min_length_m;
+  passes.route_through_nodes = passes.node_every_crossing = passes.contract_short_corridors =
+      options.corners == TrajectoryCorners::simplify;
+  const std::size_t dropped = detail::clean_up(planar, passes);
   const std::vector<Chain> chains = chains_with_bends(planar, options.min_corner_deg);
   if (chains.empty())
     throw InputError(truth.source, "the drive does not move far enough for a corridor of " +

@@ -1,8 +1,8 @@
 // The localizer on real building drives (Radish logs) and the graphs made from their corrected
-// trajectories. These drives explore rooms rather than travel corridors, and the graphs are
-// made automatically, so the paper's tracking quality is not reached here (docs/evaluation.md);
-// what must hold is that the pipeline runs end to end on real data, that the generalizer's
-// corners are real turns, and that a confident estimate is rarely wrong.
+// trajectories with generalizer corners (graphs/README.md). The bounds sit a few points below
+// the measured values in docs/evaluation.md: the raw CSAIL odometry localizes as the
+// localization issue asks (before half of the drive, then right >= 90 %); the degraded drives
+// localize early but stay right for 75-90 % of the time after.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -24,7 +24,7 @@ const std::string kGraphs = std::string(ROUTEGRAPH_SOURCE_DIR) + "/graphs/";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data missing: " << (path)
 }  // namespace
 
-TEST(RealBuildings, DegradedCsailDriveRunsEndToEndAndIsRarelyConfidentlyWrong) {
+TEST(RealBuildings, DegradedCsailDrivesLocalizeBeforeHalfTheDrive) {
   const std::string log = kDrives + "csail-corrected.log.gz";
   REQUIRE_FILE(log);
   const auto graph = io::read_graph(kGraphs + "csail.rgx");
@@ -38,13 +38,17 @@ TEST(RealBuildings, DegradedCsailDriveRunsEndToEndAndIsRarelyConfidentlyWrong) {
     const auto poses = evaluation::truth_poses(truth);
     const auto result = evaluation::evaluate(topology, trace, poses);
     EXPECT_EQ(result.rows.size(), drive.samples.size());
-    EXPECT_LT(result.share_confident_wrong, 0.15);
+    ASSERT_TRUE(result.converged);
+    EXPECT_LT(result.distance_to_converge_m, 0.5 * trace.driven_m);
+    EXPECT_GT(result.share_right_after, 0.75);
+    EXPECT_LT(result.along.median, 1.5);
+    EXPECT_LT(result.share_confident_wrong, 0.12);
     const auto corners = evaluation::corner_accuracy(topology, result, trace.corner_times);
     EXPECT_GT(corners.corners, 20u);  // a real, winding drive
   }
 }
 
-TEST(RealBuildings, RawCsailOdometryPairsWithItsTruthAndLocalizesAtTimes) {
+TEST(RealBuildings, RawCsailOdometryLocalizesBeforeHalfTheDriveAndStaysRight) {
   const std::string raw = kDrives + "mit-csail.clf", corrected = kDrives + "csail-corrected.log.gz";
   REQUIRE_FILE(raw);
   REQUIRE_FILE(corrected);
@@ -55,8 +59,11 @@ TEST(RealBuildings, RawCsailOdometryPairsWithItsTruthAndLocalizesAtTimes) {
   const auto truth = evaluation::pair_by_scans(raw, corrected).truth_drive();
   const auto result = evaluation::evaluate(topology, trace, truth);
   EXPECT_GT(result.rows.size(), 1000u);
-  EXPECT_GT(result.share_right, 0.02);  // it does find the right corridor at times
-  EXPECT_LT(result.share_confident_wrong, 0.15);
+  ASSERT_TRUE(result.converged);
+  EXPECT_LT(result.distance_to_converge_m, 0.5 * trace.driven_m);
+  EXPECT_GT(result.share_right_after, 0.85);
+  EXPECT_LT(result.along.median, 1.0);
+  EXPECT_LT(result.share_confident_wrong, 0.08);
   const auto corners = evaluation::corner_accuracy(topology, result, trace.corner_times);
   EXPECT_GE(corners.precision, 0.6);  // the raw odometry's corners are mostly real turns
 }

@@ -6,13 +6,13 @@
 #include <algorithm>
 #include <cstddef>
 #include <iterator>
-#include <numeric>
 #include <set>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "routegraph/io/formats.hpp"
+#include "routegraph/model/disjoint_sets.hpp"
 #include "routegraph/model/topology.hpp"
 #include "routegraph/validation/validate.hpp"
 
@@ -24,31 +24,28 @@ struct Documented {
   const char* file;
   std::size_t nodes, corridors, directed, junctions, turn_junctions, components;
   double total_length_m, shortest_m, longest_m;
+  /// Made from a trajectory with generalizer corners: legs kept as driven, so crossings
+  /// without a node are expected warnings (graphs/README.md).
+  bool legs_as_driven = false;
 };
 
 constexpr Documented kCampus{"campus.rgx", 46, 51, 102, 144, 102, 1, 2148.28, 4.30, 179.08};
 constexpr Documented kOffice{"office-floor.rgx", 15, 16, 31, 48, 30, 1, 208.41, 4.30, 35.59};
 constexpr Documented kWing{"symmetric-wing.rgx", 17, 18, 36, 48, 36, 1, 330.31, 6.00, 40.05};
 // Made from the corrected Radish logs by `routegraph import trajectory` (graphs/README.md).
-constexpr Documented kCsail{"csail.rgx", 29, 34, 68, 112, 68, 1, 230.67, 3.18, 17.97};
-constexpr Documented kIntel{"intel.rgx", 25, 28, 56, 112, 56, 1, 147.50, 3.08, 15.65};
-constexpr Documented kAces{"aces.rgx", 9, 12, 24, 44, 24, 1, 242.16, 17.52, 23.84};
-constexpr Documented kFreiburg101{"freiburg-101.rgx", 18, 23, 46, 84, 46, 1, 127.88, 3.30, 23.68};
+constexpr Documented kCsail{"csail.rgx", 44, 49, 98, 136, 98, 1, 347.29, 1.68, 27.01, true};
+constexpr Documented kIntel{"intel.rgx", 40, 53, 106, 278, 106, 1, 357.15, 1.92, 18.28, true};
+constexpr Documented kAces{"aces.rgx", 12, 12, 24, 28, 24, 1, 282.12, 1.77, 42.60, true};
+constexpr Documented kFreiburg101{"freiburg-101.rgx", 15, 18, 36, 62, 36, 1, 158.05, 1.84, 25.18, true};
 constexpr double kLengthTolerance_m = 0.005;  // half the documented precision
 
 std::string path_of(const char* file) { return std::string(ROUTEGRAPH_SOURCE_DIR) + "/graphs/" + file; }
 
-// Weakly connected components of the directed corridor graph (union-find over nodes).
+// Weakly connected components of the directed corridor graph.
 std::size_t count_components(const model::Topology& topology) {
-  std::vector<std::size_t> parent(topology.node_count());
-  std::iota(parent.begin(), parent.end(), std::size_t{0});
-  auto root = [&](std::size_t n) {
-    while (parent[n] != n) n = parent[n] = parent[parent[n]];
-    return n;
-  };
-  for (const model::DirectedCorridor& c : topology.corridors()) parent[root(c.from)] = root(c.to);
-  std::size_t components = 0;
-  for (std::size_t n = 0; n < parent.size(); ++n) components += root(n) == n;
+  model::DisjointSets sets(topology.node_count());
+  std::size_t components = topology.node_count();
+  for (const model::DirectedCorridor& c : topology.corridors()) components -= sets.unite(c.from, c.to);
   return components;
 }
 
@@ -104,9 +101,10 @@ TEST_P(ReferenceGraph, HasNoValidationErrorsAndOnlyAmbiguityWarnings) {
   const model::Graph graph = io::read_graph(path_of(GetParam().file));
   const validation::Report report = validation::validate(graph);
   EXPECT_FALSE(report.has_errors());
+  EXPECT_TRUE(issues_of(report, "topology.unreachable_node").empty());
   for (const validation::Issue& issue : report.issues) {
     EXPECT_NE(issue.severity, validation::Severity::error) << issue.check_id << " " << issue.element_id << ": " << issue.message;
-    if (issue.severity == validation::Severity::warning) {
+    if (issue.severity == validation::Severity::warning && !(GetParam().legs_as_driven && issue.check_id == "geometry.crossing_without_node")) {
       EXPECT_EQ(issue.check_id, "ambiguity.indistinguishable") << issue.element_id << ": " << issue.message;
     }
   }

@@ -13,6 +13,7 @@
 #include "routegraph/drives/reader.hpp"
 #include "routegraph/error.hpp"
 #include "routegraph/importers/trajectory.hpp"
+#include "routegraph/localization/generalizer.hpp"
 #include "routegraph/model/topology.hpp"
 #include "routegraph/validation/validate.hpp"
 
@@ -68,12 +69,21 @@ std::pair<const model::Node*, double> nearest_node(const model::Graph& graph, co
   return {best, distance};
 }
 
-// No error-level issue and no crossing without a node.
-void expect_clean(const model::Graph& graph) {
+// The planar builder's corner finder (Douglas-Peucker): the synthetic tests below check the
+// planar graph's T-junctions, crossings and contraction, which generalizer corners skip.
+importers::TrajectoryOptions simplify() {
+  importers::TrajectoryOptions options;
+  options.corners = importers::TrajectoryCorners::simplify;
+  return options;
+}
+
+// No error-level issue, no unreachable node and (unless allowed) no crossing without a node.
+void expect_clean(const model::Graph& graph, bool crossings_allowed = false) {
   const validation::Report report = validation::validate(graph);
   for (const validation::Issue& issue : report.issues) {
     EXPECT_NE(issue.severity, validation::Severity::error) << issue.check_id << " " << issue.element_id << ": " << issue.message;
-    EXPECT_NE(issue.check_id, "geometry.crossing_without_node") << issue.element_id << ": " << issue.message;
+    if (!crossings_allowed)
+      EXPECT_NE(issue.check_id, "geometry.crossing_without_node") << issue.element_id << ": " << issue.message;
     EXPECT_NE(issue.check_id, "topology.unreachable_node") << issue.element_id << ": " << issue.message;
   }
 }
@@ -81,7 +91,7 @@ void expect_clean(const model::Graph& graph) {
 TEST(GraphFromTrajectory, LDrivenThereAndBackIsThreeNodesTwoCorridors) {
   const auto drive = drive_along({{0, 0}, {20, 0}, {20, 15}, {20, 0}, {0, 0}});
   importers::TrajectoryReport report;
-  const model::Graph graph = importers::graph_from_trajectory(drive, {}, &report);
+  const model::Graph graph = importers::graph_from_trajectory(drive, simplify(), &report);
   EXPECT_EQ(graph.nodes.size(), 3u);
   ASSERT_EQ(graph.corridors.size(), 2u);
   EXPECT_EQ(report.legs, 4u);
@@ -98,7 +108,7 @@ TEST(GraphFromTrajectory, LDrivenThereAndBackIsThreeNodesTwoCorridors) {
 
 TEST(GraphFromTrajectory, LoopAroundABlockDrivenTwiceIsFourNodesFourCorridors) {
   std::vector<Vec2> loop{{0, 0}, {30, 0}, {30, 20}, {0, 20}, {0, 0}, {30, 0}, {30, 20}, {0, 20}, {0, 0}};
-  const model::Graph graph = importers::graph_from_trajectory(drive_along(loop));
+  const model::Graph graph = importers::graph_from_trajectory(drive_along(loop), simplify());
   EXPECT_EQ(graph.nodes.size(), 4u);
   EXPECT_EQ(graph.corridors.size(), 4u);
   for (const model::Node& n : graph.nodes) EXPECT_EQ(degree(graph, n.id), 2u) << n.id;
@@ -108,7 +118,7 @@ TEST(GraphFromTrajectory, LoopAroundABlockDrivenTwiceIsFourNodesFourCorridors) {
 TEST(GraphFromTrajectory, TurnInTheMiddleOfAnEarlierCorridorSplitsIt) {
   // Straight along y = 0 first; later back to the middle and off to the south.
   const auto drive = drive_along({{0, 0}, {40, 0}, {20, 0}, {20, -15}});
-  const model::Graph graph = importers::graph_from_trajectory(drive);
+  const model::Graph graph = importers::graph_from_trajectory(drive, simplify());
   EXPECT_EQ(graph.nodes.size(), 4u);
   EXPECT_EQ(graph.corridors.size(), 3u);
   const auto [middle, off] = nearest_node(graph, {20, 0});
@@ -121,7 +131,7 @@ TEST(GraphFromTrajectory, TurnInTheMiddleOfAnEarlierCorridorSplitsIt) {
 
 TEST(GraphFromTrajectory, StraightAcrossAnEarlierCorridorMakesACrossing) {
   const auto drive = drive_along({{0, 0}, {40, 0}, {40, 20}, {20, 20}, {20, -20}});
-  const model::Graph graph = importers::graph_from_trajectory(drive);
+  const model::Graph graph = importers::graph_from_trajectory(drive, simplify());
   const auto [crossing, off] = nearest_node(graph, {20, 0});
   EXPECT_LT(off, 0.5);
   EXPECT_EQ(degree(graph, crossing->id), 4u);
@@ -133,7 +143,7 @@ TEST(GraphFromTrajectory, StraightAcrossAnEarlierCorridorMakesACrossing) {
 TEST(GraphFromTrajectory, NoisyPosesGiveTheSameBlock) {
   std::vector<Vec2> loop{{0, 0}, {30, 0}, {30, 20}, {0, 20}, {0, 0}, {30, 0}, {30, 20}, {0, 20}, {0, 0}};
   for (unsigned seed = 1; seed <= 5; ++seed) {
-    const model::Graph graph = importers::graph_from_trajectory(drive_along(loop, {0.15, 1.0, 1.0, seed}));
+    const model::Graph graph = importers::graph_from_trajectory(drive_along(loop, {0.15, 1.0, 1.0, seed}), simplify());
     EXPECT_EQ(graph.nodes.size(), 4u) << "seed " << seed;
     EXPECT_EQ(graph.corridors.size(), 4u) << "seed " << seed;
     // Nodes stay where they were first seen (no averaging): within the merge radius.
@@ -148,7 +158,7 @@ TEST(GraphFromTrajectory, GentleBendsAreGeometryNotNodes) {
   const Vec2 bend(25, 0);
   const Vec2 end = bend + 25.0 * Vec2(std::cos(10 * M_PI / 180), std::sin(10 * M_PI / 180));
   const auto drive = drive_along({{0, 0}, bend, end}, {});
-  importers::TrajectoryOptions options;
+  importers::TrajectoryOptions options = simplify();
   options.max_leg_deviation_m = 0.5;  // keep the bend as a vertex of the path
   options.simplify_tolerance_m = 0.3;
   const model::Graph graph = importers::graph_from_trajectory(drive, options);
@@ -161,7 +171,7 @@ TEST(GraphFromTrajectory, GentleBendsAreGeometryNotNodes) {
 TEST(GraphFromTrajectory, ShortDeadEndsAreDropped) {
   // A 1.5 m dip into a door on the way: no stub corridor, one straight corridor.
   const auto drive = drive_along({{0, 0}, {15, 0}, {15, 1.5}, {15, 0}, {30, 0}});
-  const model::Graph graph = importers::graph_from_trajectory(drive);
+  const model::Graph graph = importers::graph_from_trajectory(drive, simplify());
   for (const model::Corridor& c : graph.corridors) EXPECT_GE(model::corridor_length(graph, c), 3.0) << c.id;
   EXPECT_LE(graph.nodes.size(), 3u);
   expect_clean(graph);
@@ -169,10 +179,10 @@ TEST(GraphFromTrajectory, ShortDeadEndsAreDropped) {
 
 TEST(GraphFromTrajectory, WidthsFromSideRangesElseTheDefault) {
   const std::vector<Vec2> l{{0, 0}, {20, 0}, {20, 15}};
-  const model::Graph measured = importers::graph_from_trajectory(drive_along(l, {0.0, 0.7, 1.1, 1}));
+  const model::Graph measured = importers::graph_from_trajectory(drive_along(l, {0.0, 0.7, 1.1, 1}), simplify());
   for (const model::Corridor& c : measured.corridors) EXPECT_NEAR(*c.width, 1.8, 1e-9) << c.id;
 
-  importers::TrajectoryOptions options;
+  importers::TrajectoryOptions options = simplify();
   options.default_width_m = 2.4;
   importers::TrajectoryReport report;
   const model::Graph blind = importers::graph_from_trajectory(drive_along(l, {0.0, 0.0, 0.0, 1}), options, &report);
@@ -186,7 +196,7 @@ TEST(GraphFromTrajectory, WidthsFromSideRangesElseTheDefault) {
 
 TEST(GraphFromTrajectory, ProvenanceNamesTheLogAndSampleRanges) {
   const auto drive = drive_along({{0, 0}, {20, 0}, {20, 15}, {20, 0}, {0, 0}});
-  importers::TrajectoryOptions options;
+  importers::TrajectoryOptions options = simplify();
   options.source_label = "test-log";
   const model::Graph graph = importers::graph_from_trajectory(drive, options);
   const std::regex form(R"(test-log:samples:(\d+)-(\d+))");
@@ -215,22 +225,88 @@ TEST(GraphFromTrajectory, RefusesBadOptionsAndDrivesThatDoNotMove) {
   bad.min_corner_deg = 180.0;
   EXPECT_THROW(importers::graph_from_trajectory(drive, bad), ContractError);
 
-  EXPECT_THROW(importers::graph_from_trajectory(drive_along({{0, 0}, {1.5, 0}})), InputError);
+  EXPECT_THROW(importers::graph_from_trajectory(drive_along({{0, 0}, {1.5, 0}}), simplify()), InputError);
   drives::Drive nan = drive;
   nan.samples[3].x = std::nan("");
-  EXPECT_THROW(importers::graph_from_trajectory(nan), InputError);
+  EXPECT_THROW(importers::graph_from_trajectory(nan, simplify()), InputError);
+}
+
+// --- generalizer corners (the default) ------------------------------------------------------
+
+TEST(GeneralizerCorners, LDrivenThereAndBackIsThreeNodesTwoCorridors) {
+  const auto drive = drive_along({{0, 0}, {20, 0}, {20, 15}, {20, 0}, {0, 0}});
+  importers::TrajectoryReport report;
+  const model::Graph graph = importers::graph_from_trajectory(drive, {}, &report);
+  EXPECT_EQ(graph.nodes.size(), 3u);
+  ASSERT_EQ(graph.corridors.size(), 2u);
+  EXPECT_EQ(report.corners, 3u);  // the last one is the generalizer's volatile corner at the end
+  for (const Vec2 corner : {Vec2(0, 0), Vec2(20, 0), Vec2(20, 15)})
+    EXPECT_LT(nearest_node(graph, corner).second, 0.5);
+  expect_clean(graph);
+}
+
+TEST(GeneralizerCorners, NoisyLoopDrivenTwiceIsFourNodesAtTheMeansOfItsCorners) {
+  std::vector<Vec2> loop{{0, 0}, {30, 0}, {30, 20}, {0, 20}, {0, 0}, {30, 0}, {30, 20}, {0, 20}, {0, 0}};
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    // 8 cm of jitter on every pose: more makes the generalizer see swerves as corners, as it
+    // would on the robot.
+    const model::Graph graph = importers::graph_from_trajectory(drive_along(loop, {0.08, 1.0, 1.0, seed}));
+    EXPECT_EQ(graph.nodes.size(), 4u) << "seed " << seed;
+    EXPECT_EQ(graph.corridors.size(), 4u) << "seed " << seed;
+    // Means of two or three passes: closer to the true corners than one noisy pass would be.
+    for (const Vec2 corner : {Vec2(30, 0), Vec2(30, 20), Vec2(0, 20)})
+      EXPECT_LT(nearest_node(graph, corner).second, 1.0) << "seed " << seed;
+    expect_clean(graph);
+  }
+}
+
+TEST(GeneralizerCorners, EveryCornerTheLocalizerDetectsIsANode) {
+  const auto drive = drive_along({{0, 0}, {25, 0}, {25, 12}, {10, 12}, {10, 30}, {-5, 30}}, {0.05, 1.0, 1.0, 3});
+  const model::Graph graph = importers::graph_from_trajectory(drive);
+  localization::RouteGeneralizer generalizer;
+  for (const drives::Sample& s : drive.samples) generalizer.add(s);
+  auto corners = generalizer.corners();
+  corners.push_back(*generalizer.current());
+  ASSERT_EQ(corners.size(), 5u);  // the start and four turns
+  // Each corner became the first resampled pose at or after it (poses are 0.1 m apart).
+  for (const localization::Corner& c : corners)
+    EXPECT_LT(nearest_node(graph, {c.x, c.y}).second, 0.25) << "corner at " << c.x << ", " << c.y;
+  EXPECT_EQ(graph.nodes.size(), 6u);
+  EXPECT_EQ(graph.corridors.size(), 5u);
+}
+
+TEST(GeneralizerCorners, LegsAreKeptAsDrivenWithoutTJunctionSplits) {
+  // Straight along y = 0, back to the middle and off to the south: the first leg stays one
+  // 40 m corridor (as driven), the middle is a node of the later legs only.
+  const auto drive = drive_along({{0, 0}, {40, 0}, {20, 0}, {20, -15}});
+  const model::Graph graph = importers::graph_from_trajectory(drive);
+  EXPECT_EQ(graph.nodes.size(), 4u);
+  ASSERT_EQ(graph.corridors.size(), 3u);
+  const auto [middle, off] = nearest_node(graph, {20, 0});
+  EXPECT_LT(off, 0.5);
+  EXPECT_EQ(degree(graph, middle->id), 2u);
+}
+
+TEST(GeneralizerCorners, ShortDeadEndsAreDroppedAndStillDrivesThatDoNotMoveRefused) {
+  const auto drive = drive_along({{0, 0}, {15, 0}, {15, 1.5}, {15, 0}, {30, 0}});
+  const model::Graph graph = importers::graph_from_trajectory(drive);
+  for (const model::Corridor& c : graph.corridors) EXPECT_GE(model::corridor_length(graph, c), 3.0) << c.id;
+  EXPECT_THROW(importers::graph_from_trajectory(drive_along({{0, 0}, {1.5, 0}})), InputError);
+  importers::TrajectoryOptions bad;
+  bad.merge_radius_m = -1.0;
+  EXPECT_THROW(importers::graph_from_trajectory(drive, bad), ContractError);
+  EXPECT_DOUBLE_EQ(importers::merge_radius({}), 1.5);
+  EXPECT_DOUBLE_EQ(importers::merge_radius(simplify()), 2.5);
 }
 
 // --- the real corrected logs ------------------------------------------------------------------
 
 class RealLog : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(RealLog, GivesACleanConnectedRouteGraph) {
-  const std::filesystem::path path = std::string(ROUTEGRAPH_SHARED_DATA) + "/drives/" + GetParam();
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent";
-  const drives::Drive drive = drives::read_drive(path);
+void expect_plausible_building(const drives::Drive& drive, const importers::TrajectoryOptions& options,
+                               double min_length) {
   importers::TrajectoryReport report;
-  const model::Graph graph = importers::graph_from_trajectory(drive, {}, &report);
+  const model::Graph graph = importers::graph_from_trajectory(drive, options, &report);
   EXPECT_GE(graph.nodes.size(), 8u);
   EXPECT_GT(report.measured_widths, graph.corridors.size() / 3);  // the logs have side readings
   // Most of what was driven is in the graph (repeated passes count once).
@@ -238,13 +314,30 @@ TEST_P(RealLog, GivesACleanConnectedRouteGraph) {
   EXPECT_LT(report.total_length_m, drive.driven_distance());
   for (const model::Corridor& c : graph.corridors) {
     const double length = model::corridor_length(graph, c);
-    EXPECT_GE(length, 3.0) << c.id;
+    EXPECT_GE(length, min_length) << c.id;
     EXPECT_LE(length, 120.0) << c.id;
     EXPECT_GE(*c.width, 0.4) << c.id;
     EXPECT_LE(*c.width, 8.0) << c.id;
     EXPECT_FALSE(c.provenance.empty()) << c.id;
   }
-  expect_clean(graph);
+  // Generalizer corners keep legs as driven: where two cross, there is no node.
+  expect_clean(graph, options.corners == importers::TrajectoryCorners::generalizer);
+}
+
+TEST_P(RealLog, GivesACleanConnectedRouteGraph) {
+  const std::filesystem::path path = std::string(ROUTEGRAPH_SHARED_DATA) + "/drives/" + GetParam();
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent";
+  const drives::Drive drive = drives::read_drive(path);
+  SCOPED_TRACE(GetParam());
+  {
+    SCOPED_TRACE("generalizer corners");
+    // Legs between two generalizer corners are at least its minimum segment length.
+    expect_plausible_building(drive, {}, importers::TrajectoryOptions{}.generalizer.min_segment_length_m);
+  }
+  {
+    SCOPED_TRACE("simplify corners");
+    expect_plausible_building(drive, simplify(), 3.0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Radish, RealLog,

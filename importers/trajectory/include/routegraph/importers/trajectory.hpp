@@ -5,10 +5,11 @@
 // geometry of real buildings.
 //
 // Algorithm (importers/trajectory/README.md has the details):
-// 1. Resample the poses every `step_m`, simplify the path with Douglas-Peucker
-//    (`simplify_tolerance_m`), then drop vertices that turn by less than `min_corner_deg` as
-//    long as the merged leg stays within `max_leg_deviation_m` of the path: the remaining
-//    vertices are the corners, the pieces between them the legs.
+// 1. Resample the poses every `step_m` and find the corners: by default those of the
+//    localizer's route generalizer run over the drive (`corners = generalizer`), otherwise by
+//    Douglas-Peucker (`simplify_tolerance_m`) and dropping vertices that turn by less than
+//    `min_corner_deg` as long as the merged leg stays within `max_leg_deviation_m` of the path
+//    (`corners = simplify`). The pieces between corners are the legs.
 // 2. Build a planar graph leg by leg: a leg end within `merge_radius_m` of a node joins that
 //    node (the robot passes the same junction many times), else one within the radius of a
 //    corridor splits that corridor there (a T-junction), else it starts a new node; a leg is
@@ -27,15 +28,32 @@
 // Frame: the result's positions are the drive's (x, y) in metres, in the frame of the log
 // (for corrected logs the SLAM map frame); the graph is not geo-referenced.
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "routegraph/drives/drive.hpp"
+#include "routegraph/localization/generalizer.hpp"
 #include "routegraph/model/graph.hpp"
 
 namespace routegraph::importers {
 
+/// How the corners of the path are found.
+enum class TrajectoryCorners {
+  /// The localizer's own incremental route generalizer (localization::RouteGeneralizer with
+  /// TrajectoryOptions::generalizer): the graph's junctions are the corners a robot driving
+  /// this path detects, so the graph is the one the localization engine can match against.
+  generalizer,
+  /// Douglas-Peucker on the resampled poses, then gentle bends removed (simplify_tolerance_m,
+  /// max_leg_deviation_m, min_corner_deg): the path's geometric shape.
+  simplify,
+};
+
 /// Tuning of graph_from_trajectory. Lengths in metres, angles in degrees.
 struct TrajectoryOptions {
+  /// Corner finder (step 1 of the algorithm).
+  TrajectoryCorners corners = TrajectoryCorners::generalizer;
+  /// Options of the route generalizer when corners == generalizer (defaults: the localizer's).
+  localization::GeneralizerOptions generalizer;
   /// Poses closer than this to the last kept one are skipped (standing still, jitter).
   double step_m = 0.1;
   /// Douglas-Peucker tolerance: about the robot's weaving inside a corridor.
@@ -45,9 +63,12 @@ struct TrajectoryOptions {
   double max_leg_deviation_m = 1.25;
   /// Corners turn by more than this; smaller bends are corridor geometry, not nodes.
   double min_corner_deg = 30.0;
-  /// Points closer than this are one node, and a point this close to a corridor lies on it:
-  /// about a corridor width.
-  double merge_radius_m = 2.5;
+  /// Points closer than this are one node, and a point this close to a corridor lies on it.
+  /// Unset: 1.5 m with generalizer corners (about a corridor's half width: the generalizer puts
+  /// one corner within a few tenths of a metre of where it put it on the last pass, and a larger
+  /// radius joins distinct corners of a cluttered floor into one node whose junction angles no
+  /// longer match either), 2.5 m with simplify corners (about a corridor width).
+  std::optional<double> merge_radius_m;
   /// Corridors shorter than this are removed (dead-end stubs) or contracted into one node.
   double min_length_m = 3.0;
   /// Width of corridors without usable side readings.
@@ -85,6 +106,9 @@ struct TrajectoryReport {
 /// min_corner_deg in (0, 180), max_parallel_deg in (0, 90)), and
 /// InputError(Drive::source, ...) if the drive holds non-finite positions or does not move
 /// far enough to give a single corridor of min_length_m.
+/// The merge radius in effect: options.merge_radius_m, else the corner finder's default.
+double merge_radius(const TrajectoryOptions& options);
+
 model::Graph graph_from_trajectory(const drives::Drive& truth, const TrajectoryOptions& options = {},
                                    TrajectoryReport* report = nullptr);
 
