@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -122,7 +123,18 @@ std::string deviation_svg(const Evaluation& evaluation, const std::string& title
   out += "<text x=\"" + std::to_string(static_cast<int>(kLeft)) + "\" y=\"20\" font-size=\"14\">" + escaped + "</text>\n";
   if (evaluation.rows.empty()) return out + "</svg>\n";
 
-  const double t0 = evaluation.rows.front().t, t1 = std::max(evaluation.rows.back().t, t0 + 1.0);
+  // The x axis is time, unless the timestamps are rounded (most rows share the previous one's,
+  // as in the corrected Radish logs): then true metres driven.
+  std::size_t repeated = 0;
+  for (std::size_t k = 1; k < evaluation.rows.size(); ++k) repeated += evaluation.rows[k].t == evaluation.rows[k - 1].t;
+  const bool by_distance = 2 * repeated > evaluation.rows.size();
+  const auto axis = [&](const RowScore& r) { return by_distance ? r.true_distance_m : r.t; };
+  if (by_distance && std::isfinite(mark_t)) {  // the mark moves to the first row at or after it
+    const auto at = std::find_if(evaluation.rows.begin(), evaluation.rows.end(), [&](const RowScore& r) { return r.t >= mark_t; });
+    mark_t = at == evaluation.rows.end() ? std::numeric_limits<double>::quiet_NaN() : at->true_distance_m;
+  }
+  const char* unit = by_distance ? "m" : "s";
+  const double t0 = axis(evaluation.rows.front()), t1 = std::max(axis(evaluation.rows.back()), t0 + 1.0);
   std::vector<double> errors;
   for (const RowScore& r : evaluation.rows)
     if (r.localized && std::isfinite(r.along)) errors.push_back(std::hypot(r.along, r.across));
@@ -140,7 +152,8 @@ std::string deviation_svg(const Evaluation& evaluation, const std::string& title
   for (int k = 0; k <= 4; ++k) {
     const double e = top * k / 4.0, t = t0 + (t1 - t0) * k / 4.0;
     add("<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">%.1f m</text>\n", kLeft - 6, y_of(e) + 4, e);
-    add("<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%.0f s</text>\n", x_of(t), kHeight - kBottom + 16, t - t0);
+    add("<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%.0f %s</text>\n", x_of(t), kHeight - kBottom + 16, t - t0,
+        unit);
   }
   // Error as runs of one class: grey = not localized (drawn at 0), green = right, red = wrong.
   const auto klass = [](const RowScore& r) { return !r.localized ? 0 : r.right ? 1 : 2; };
@@ -153,11 +166,11 @@ std::string deviation_svg(const Evaluation& evaluation, const std::string& title
     for (; j < evaluation.rows.size() && klass(evaluation.rows[j]) == k; ++j) {
       const RowScore& r = evaluation.rows[j];
       const double e = k == 0 || !std::isfinite(r.along) ? 0.0 : std::hypot(r.along, r.across);
-      std::snprintf(buffer, sizeof buffer, "%.1f,%.1f ", x_of(r.t), y_of(e));
+      std::snprintf(buffer, sizeof buffer, "%.1f,%.1f ", x_of(axis(r)), y_of(e));
       points += buffer;
     }
     if (j < evaluation.rows.size()) {  // join to the next run
-      std::snprintf(buffer, sizeof buffer, "%.1f,%.1f", x_of(evaluation.rows[j].t), y_of(0));
+      std::snprintf(buffer, sizeof buffer, "%.1f,%.1f", x_of(axis(evaluation.rows[j])), y_of(0));
       if (k == 0) points += buffer;
     }
     out += std::string("<polyline fill=\"none\" stroke=\"") + colours[k] + "\" stroke-width=\"" +
