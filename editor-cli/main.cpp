@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
 
   const std::vector<Registration> commands = {
       register_info(app, context),       register_validate(app, context),
-      register_junctions(app, context),  register_convert(app, context),
+      register_junctions(app, context),  register_localizability(app, context), register_convert(app, context),
       register_export(app, context),     register_add_node(app, context),
       register_add_corridor(app, context), register_remove(app, context),
       register_move_node(app, context),  register_rename(app, context),

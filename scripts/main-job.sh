@@ -52,13 +52,14 @@ trap 'rm -f "$tmp_report"' EXIT
     echo '```'
     "$rg" import trajectory "$drives/csail-corrected.log.gz" -o "$out/csail-imported.rgx" --name csail | tail -n 4
     "$rg" validate "$out/csail-imported.rgx" | tail -n 2
+    "$rg" localizability "$out/csail-imported.rgx" --svg "$out/csail-localizability.svg" --top 0 | tail -n 4
     "$rg" check "$out/csail-imported.rgx" "$drives/mit-csail.clf" --truth "$drives/csail-corrected.log.gz" \
           --pair scans --json "$out/csail-check.json" --svg "$out/csail-error.svg" --map-svg "$out/csail-map.svg" || true
     echo '```'
     echo
     echo "Results: [csail-check.json](csail-check.json); error over time: [csail-error.svg](csail-error.svg);"
-    echo "map: [csail-map.svg](csail-map.svg). See docs/evaluation.md for why real exploration drives"
-    echo "localize poorly on automatically made graphs."
+    echo "map: [csail-map.svg](csail-map.svg); where the graph alone is ambiguous:"
+    echo "[csail-localizability.svg](csail-localizability.svg). docs/evaluation.md has all buildings."
     echo
   fi
 } > "$tmp_report"

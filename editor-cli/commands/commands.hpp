@@ -9,6 +9,7 @@ namespace routegraph::cli {
 Registration register_info(CLI::App& app, const Context& context);
 Registration register_validate(CLI::App& app, const Context& context);
 Registration register_junctions(CLI::App& app, const Context& context);
+Registration register_localizability(CLI::App& app, const Context& context);
 // formats
 Registration register_convert(CLI::App& app, const Context& context);
 Registration register_export(CLI::App& app, const Context& context);

@@ -55,16 +55,22 @@ class Canvas {
     left_ = min_x - options.margin_m - (world_width - (max_x - min_x + 2.0 * options.margin_m)) / 2.0;
     top_ = max_y + options.margin_m + (world_height - (max_y - min_y + 2.0 * options.margin_m)) / 2.0;
     width_px_ = world_width * scale_;
-    height_px_ = world_height * scale_;
+    // A band above the drawing for the overlays' legend, so that it covers nothing.
+    const auto titled = std::count_if(options.overlays.begin(), options.overlays.end(),
+                                      [](const SvgOverlay& o) { return !o.title.empty(); });
+    band_px_ = titled > 0 ? 8.0 + 16.0 * static_cast<double>(titled) : 0.0;
+    height_px_ = world_height * scale_ + band_px_;
   }
 
-  Vec2 to_pixels(const Vec2& world) const { return {(world.x() - left_) * scale_, (top_ - world.y()) * scale_}; }
+  Vec2 to_pixels(const Vec2& world) const {
+    return {(world.x() - left_) * scale_, (top_ - world.y()) * scale_ + band_px_};
+  }
   double scale() const { return scale_; }
   double width_px() const { return width_px_; }
   double height_px() const { return height_px_; }
 
  private:
-  double scale_ = 1.0, left_ = 0.0, top_ = 0.0, width_px_ = 0.0, height_px_ = 0.0;
+  double scale_ = 1.0, left_ = 0.0, top_ = 0.0, width_px_ = 0.0, height_px_ = 0.0, band_px_ = 0.0;
 };
 
 std::string px(double value) { return detail::format_trimmed(value, 2); }
