@@ -18,8 +18,9 @@ r = json.load(open(path))
 def f(v, fmt):
     return "-" if v is None else fmt.format(v)
 when = "never" if not r["localized"] else "{:.0f} m".format(r["distance_to_localize_m"])
-print("| {} | {} | {} | {:.0f} | {} | {} | {} | {} | {} | {:.0f}/{:.0f} % |".format(
-    building, drive, seed, r["driven_m"], when,
+time = "-" if not r["localized"] else ("n/a" if r["timestamps_rounded"] else "{:.0f} s".format(r["time_to_localize_s"]))
+print("| {} | {} | {} | {:.0f} | {} | {} | {} | {} | {} | {} | {:.0f}/{:.0f} % |".format(
+    building, drive, seed, r["driven_m"], time, when,
     f(r["share_right_after"] and 100 * r["share_right_after"], "{:.1f} %"),
     f(r["error_along_m"]["median"], "{:.2f} m"), f(r["error_along_m"]["p95"], "{:.2f} m"),
     "{:.1f} %".format(100 * r["share_confident_wrong"]),
@@ -27,11 +28,11 @@ print("| {} | {} | {} | {:.0f} | {} | {} | {} | {} | {} | {:.0f}/{:.0f} % |".for
 PY
 }
 
-echo "| building | drive | seed | metres | localized after | right after | median error | p95 error | confident but wrong | corners precision/recall |"
-echo "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
+echo "| building | drive | seed | metres | time to localize | localized after | right after | median error | p95 error | confident but wrong | corners precision/recall |"
+echo "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
 for building in csail intel aces freiburg-101; do
   log="$data/$building-corrected.log.gz"
-  [ -f "$log" ] || { echo "| $building | (log missing) | | | | | | | | |"; continue; }
+  [ -f "$log" ] || { echo "| $building | (log missing) | | | | | | | | | |"; continue; }
   for seed in $seeds; do
     "$rg" -q degrade "$log" --seed "$seed" -o "$work/drive.log"
     "$rg" -q check "graphs/$building.rgx" "$work/drive.log" --truth "$log" --json "$work/r.json" || true

@@ -79,6 +79,7 @@ Json stats_json(const evaluation::ErrorStats& s) {
 Json convergence_json(const evaluation::Evaluation& e) {
   const auto number = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
   return Json{{"localized", e.converged.has_value()},
+              {"timestamps_rounded", e.timestamps_rounded},
               {"time_to_localize_s", number(e.time_to_converge_s)},
               {"distance_to_localize_m", number(e.distance_to_converge_m)},
               {"share_right_after", number(e.share_right_after)}};
@@ -113,8 +114,11 @@ void print_summary(const Run& r) {
   std::cout << "samples:              " << r.trace.samples << " (" << e.rows.size() << " scored, "
             << format_fixed(e.rows.empty() ? 0.0 : e.rows.back().true_distance_m, 1) << " m driven)\n";
   if (e.converged)
-    std::cout << "localized:            after " << format_fixed(e.time_to_converge_s, 1) << " s and "
-              << format_fixed(e.distance_to_converge_m, 1) << " m, then right " << percent(e.share_right_after) << '\n';
+    std::cout << "localized:            after "
+              << (e.timestamps_rounded ? std::string("(no time: rounded timestamps)")
+                                       : format_fixed(e.time_to_converge_s, 1) + " s")
+              << " and " << format_fixed(e.distance_to_converge_m, 1) << " m, then right "
+              << percent(e.share_right_after) << '\n';
   else
     std::cout << "localized:            never\n";
   std::cout << "right overall:        " << percent(e.share_right) << "; confident but wrong " << percent(e.share_confident_wrong)

@@ -106,6 +106,9 @@ Evaluation score(const model::Topology& topology, const localization::Trace& tra
   }
   result.share_right = static_cast<double>(right) / n;
   result.share_confident_wrong = static_cast<double>(confident_wrong) / n;
+  std::size_t repeated = 0;
+  for (std::size_t k = 1; k < n; ++k) repeated += result.rows[k].t == result.rows[k - 1].t;
+  result.timestamps_rounded = 2 * repeated > n;
 
   // Converged: the first right row from which every row within hold_m metres is right.
   // Scanning backwards, `wrong_after` is the true distance of the nearest wrong row after k.
@@ -121,7 +124,7 @@ Evaluation score(const model::Topology& topology, const localization::Trace& tra
   if (!result.converged) return result;
   const RowScore& first = result.rows.front();
   const RowScore& at = result.rows[*result.converged];
-  result.time_to_converge_s = at.t - first.t;
+  if (!result.timestamps_rounded) result.time_to_converge_s = at.t - first.t;
   result.distance_to_converge_m = at.true_distance_m - first.true_distance_m;
   std::size_t right_after = 0;
   std::vector<double> along, across;

@@ -125,9 +125,7 @@ std::string deviation_svg(const Evaluation& evaluation, const std::string& title
 
   // The x axis is time, unless the timestamps are rounded (most rows share the previous one's,
   // as in the corrected Radish logs): then true metres driven.
-  std::size_t repeated = 0;
-  for (std::size_t k = 1; k < evaluation.rows.size(); ++k) repeated += evaluation.rows[k].t == evaluation.rows[k - 1].t;
-  const bool by_distance = 2 * repeated > evaluation.rows.size();
+  const bool by_distance = evaluation.timestamps_rounded;
   const auto axis = [&](const RowScore& r) { return by_distance ? r.true_distance_m : r.t; };
   if (by_distance && std::isfinite(mark_t)) {  // the mark moves to the first row at or after it
     const auto at = std::find_if(evaluation.rows.begin(), evaluation.rows.end(), [&](const RowScore& r) { return r.t >= mark_t; });

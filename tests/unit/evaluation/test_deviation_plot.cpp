@@ -13,6 +13,7 @@ namespace {
 // 200 rows, 0.5 m apart, localized and right from row 50 on with a 1 m error.
 evaluation::Evaluation rows_with_times(bool rounded) {
   evaluation::Evaluation e;
+  e.timestamps_rounded = rounded;  // as evaluate() finds it for such rows
   for (std::size_t k = 0; k < 200; ++k) {
     evaluation::RowScore r;
     r.row = k;

@@ -190,5 +190,25 @@ TEST(Evaluate, ErrorStatsUseAbsoluteValues) {
   EXPECT_NEAR(s.p95, 4.8, 1e-12);
 }
 
+TEST(Evaluate, RoundedTimestampsGiveADistanceButNoTimeToConverge) {
+  Fixture f;
+  for (auto& s : f.truth.samples) s.t = 100.0 + 30.0 * std::floor((s.t - 100.0) / 30.0);  // 4 distinct stamps
+  const auto trace = f.trace([&](std::size_t s) {
+    if (s < 45) return std::optional(f.on(f.ba, 0.0));
+    return std::optional(f.truthful(s));
+  });
+  const auto poses = truth_poses(f.truth);
+  const Evaluation e = evaluate(f.topology, trace, std::span<const TruthPose>(poses));
+  EXPECT_TRUE(e.timestamps_rounded);
+  ASSERT_TRUE(e.converged);
+  EXPECT_NEAR(e.distance_to_converge_m, 45.0, 1e-9);
+  EXPECT_TRUE(std::isnan(e.time_to_converge_s));
+
+  const Fixture g;  // one stamp a second: a real time
+  const Evaluation h = evaluate(g.topology, g.trace([&](std::size_t s) { return std::optional(g.truthful(s)); }), g.truth);
+  EXPECT_FALSE(h.timestamps_rounded);
+  EXPECT_DOUBLE_EQ(h.time_to_converge_s, 0.0);
+}
+
 }  // namespace
 }  // namespace routegraph::evaluation

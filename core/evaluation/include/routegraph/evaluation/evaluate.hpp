@@ -73,6 +73,9 @@ struct Evaluation {
   std::vector<RowScore> rows;      ///< the scored rows, in trace order
   std::size_t unscored_rows = 0;   ///< trace rows outside the truth's time span
   std::optional<std::size_t> converged;       ///< index into `rows`; nullopt: never
+  /// More than half of the rows share the previous row's timestamp (the corrected Radish logs
+  /// carry rounded ones): times mean nothing, time_to_converge_s stays NaN.
+  bool timestamps_rounded = false;
   double time_to_converge_s = std::numeric_limits<double>::quiet_NaN();      ///< from the first scored row
   double distance_to_converge_m = std::numeric_limits<double>::quiet_NaN();  ///< true metres, same
   double share_right_after = std::numeric_limits<double>::quiet_NaN();  ///< [0, 1], rows from `converged` on

@@ -41,8 +41,7 @@ CornerAccuracy corner_accuracy(const model::Topology& topology, const Evaluation
                                const std::vector<double>& corner_times, const CornerAccuracyOptions& options = {});
 
 /// SVG plot of the position error (metres) over time (seconds since the first scored row), or
-/// over true metres driven if the timestamps are rounded (more than half of the rows share the
-/// previous row's t): grey while not localized, green when right, red when confident but
+/// over true metres driven if Evaluation::timestamps_rounded: grey while not localized, green when right, red when confident but
 /// wrong; a dashed line at `mark_t` (seconds, e.g. a kidnap; at the first row at or after it
 /// on a distance axis), if finite.
 std::string deviation_svg(const Evaluation& evaluation, const std::string& title, double mark_t);
