@@ -1,2 +1,8 @@
-# Format readers (issue 4, 6) live here: topology/ osm/ geojson/ svg/ indoorgml/ occupancy/.
+# Format readers (issues 4, 6). polylines/ is the topology builder shared by the polyline
+# readers (osm/, geojson/, svg/, indoorgml/); trajectory/ makes graphs from driven paths.
 add_subdirectory(trajectory)
+foreach(module polylines osm geojson svg indoorgml occupancy)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
