@@ -2,6 +2,7 @@
 // Realistic odometry for a ground-truth drive: the motion between its poses with odometry error,
 // its side ranges and times kept (simulation::degrade, docs/evaluation.md).
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "commands/commands.hpp"
@@ -17,12 +18,14 @@ struct DegradeOptions {
   std::uint64_t seed = 1;
   bool csv = false;
   double error_scale = 1.0;
+  std::optional<double> turn_noise;  // deg per sqrt(deg), before --error-scale
   int beams = 37;  // 5 degree steps: side beams at -90/+90, small files
 };
 
 int run_degrade(const DegradeOptions& options, const Context& context) {
   const drives::Drive truth = drives::read_drive(options.input);
   simulation::OdometryError error = simulation::paper_sized_error();
+  if (options.turn_noise) error.turn_noise_sd_deg_per_sqrt_deg = *options.turn_noise;
   for (double* sd : {&error.distance_scale_sd, &error.distance_noise_sd, &error.heading_drift_sd_deg_per_m,
                      &error.heading_noise_sd_deg, &error.turn_scale_sd, &error.turn_noise_sd_deg_per_sqrt_deg})
     *sd *= options.error_scale;
@@ -58,6 +61,10 @@ Registration register_degrade(CLI::App& app, const Context& context) {
         sub.add_flag("--csv", o.csv, "write the drive in the CSV drive format");
         sub.add_option("--error-scale", o.error_scale,
                        "multiply every standard deviation of the error model (default 1; 0 = exact odometry)")
+            ->check(CLI::NonNegativeNumber);
+        sub.add_option("--turn-noise", o.turn_noise,
+                       "turn noise, deg per sqrt(deg turned) (default 1.5, the b21's: ~14 deg on a 90 deg turn; "
+                       "0.5: ~5 deg)")
             ->check(CLI::NonNegativeNumber);
         sub.add_option("--beams", o.beams, "laser beams per CARMEN FLASER line, odd, -90..+90 deg (default 37)")
             ->check(CLI::Range(3, 1441))
