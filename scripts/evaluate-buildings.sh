@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # Localization checks on real buildings and simulated drives; prints the markdown table of
-# docs/evaluation.md. Usage: scripts/evaluate-buildings.sh [SEEDS] (default "1 2 3").
+# docs/evaluation.md. Usage: scripts/evaluate-buildings.sh [SEEDS] [DEGRADE OPTIONS]
+# (default "1 2 3"; e.g. "1 2 3 4 5" "--turn-noise 0.5").
 # Needs a built build/editor-cli/routegraph and ../shared/data beside the checkout.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rg=${ROUTEGRAPH_BIN:-build/editor-cli/routegraph}
 data=${ROUTEGRAPH_SHARED_DATA:-../shared/data}/drives
 seeds=${1:-1 2 3}
+degrade_options=${2:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -34,7 +36,7 @@ for building in csail intel aces freiburg-101; do
   log="$data/$building-corrected.log.gz"
   [ -f "$log" ] || { echo "| $building | (log missing) | | | | | | | | | |"; continue; }
   for seed in $seeds; do
-    "$rg" -q degrade "$log" --seed "$seed" -o "$work/drive.log"
+    "$rg" -q degrade "$log" --seed "$seed" $degrade_options -o "$work/drive.log"
     "$rg" -q check "graphs/$building.rgx" "$work/drive.log" --truth "$log" --json "$work/r.json" || true
     row "$building" "corrected log + degrade" "$seed" "$work/r.json"
   done
