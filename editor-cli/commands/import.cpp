@@ -1,13 +1,11 @@
 // routegraph import KIND INPUT -o OUT [kind options] [--report-json FILE] [--force]
-// Builds a route graph from another kind of data. Kinds: trajectory (a driven ground-truth
-// path); osm, geojson, svg, indoorgml and occupancy are planned and get their row in kKinds.
+// Builds a route graph from another kind of data: the kind (import_<family>.cpp) makes the
+// graph, this file validates, reports and writes it.
 #include <algorithm>
 #include <fstream>
 #include <iostream>
 
-#include "commands/commands.hpp"
-#include "routegraph/drives/reader.hpp"
-#include "routegraph/importers/trajectory.hpp"
+#include "commands/import.hpp"
 #include "routegraph/io/formats.hpp"
 #include "routegraph/model/topology.hpp"
 #include "routegraph/validation/validate.hpp"
@@ -15,54 +13,30 @@
 namespace routegraph::cli {
 namespace {
 
+using import::CommonOptions;
+using import::Imported;
+using import::Kind;
+
 struct ImportOptions {
   std::string kind, input, output, report_json;
   bool force = false;
-  bool skip_bad_lines = false;
-  importers::TrajectoryOptions trajectory;
-  std::string corner_finder = "generalizer";
+  CommonOptions common;
 };
 
-/// What one importer made: the graph and its kind-specific report lines (label, value).
-struct Imported {
-  model::Graph graph;
-  Json report = Json::object();
-};
-
-Imported import_trajectory(const ImportOptions& options) {
-  drives::ReadOptions read;
-  read.skip_bad_lines = options.skip_bad_lines;
-  const drives::Drive drive = drives::read_drive(options.input, read);
-  importers::TrajectoryOptions trajectory = options.trajectory;
-  trajectory.corners = options.corner_finder == "simplify" ? importers::TrajectoryCorners::simplify
-                                                           : importers::TrajectoryCorners::generalizer;
-  importers::TrajectoryReport report;
-  Imported result{importers::graph_from_trajectory(drive, trajectory, &report)};
-  result.report["corner_finder"] = options.corner_finder;
-  result.report["merge_radius_m"] = importers::merge_radius(trajectory);
-  result.report["samples"] = report.samples;
-  result.report["skipped_lines"] = drive.skipped_lines;
-  result.report["legs"] = report.legs;
-  result.report["corners"] = report.corners;
-  result.report["dropped_nodes"] = report.dropped_nodes;
-  result.report["measured_widths"] = report.measured_widths;
-  return result;
+// Every kind, in --help order. Each kind's options are declared once on the subcommand.
+const std::vector<Kind>& kinds() {
+  static const std::vector<Kind> all = [] {
+    std::vector<Kind> list;
+    for (auto family : {import::trajectory_kinds})
+      for (Kind& kind : family()) list.push_back(std::move(kind));
+    return list;
+  }();
+  return all;
 }
-
-struct Kind {
-  const char* name;
-  const char* what;
-  Imported (*run)(const ImportOptions&);  // nullptr: planned, not yet available
-};
-
-const Kind kKinds[] = {
-    {"trajectory", "a driven ground-truth path (CARMEN log or CSV drive): corners -> nodes, legs -> corridors",
-     import_trajectory},
-};
 
 std::string kind_names() {
   std::string names;
-  for (const Kind& kind : kKinds) names += std::string(names.empty() ? "" : ", ") + kind.name;
+  for (const Kind& kind : kinds()) names += std::string(names.empty() ? "" : ", ") + kind.name;
   return names;
 }
 
@@ -71,13 +45,12 @@ void write_report_json(const std::string& path, const Json& json) {
 }
 
 int run_import(const ImportOptions& options, const Context& context) {
-  const auto kind = std::find_if(std::begin(kKinds), std::end(kKinds),
-                                 [&](const Kind& k) { return options.kind == k.name; });
-  if (kind == std::end(kKinds))
+  const auto kind = std::find_if(kinds().begin(), kinds().end(), [&](const Kind& k) { return options.kind == k.name; });
+  if (kind == kinds().end())
     throw UsageError("unknown import kind '" + options.kind + "' (known: " + kind_names() + ")");
   io::format_from_path(options.output);  // a wrong extension fails before the work
 
-  Imported imported = kind->run(options);
+  Imported imported = kind->run(options.input, options.common, context);
   const model::Graph& graph = imported.graph;
   const model::Topology topology(graph);
   const validation::Report validation = validation::validate(graph);
@@ -125,36 +98,25 @@ int run_import(const ImportOptions& options, const Context& context) {
 
 Registration register_import(CLI::App& app, const Context& context) {
   return register_command<ImportOptions>(
-      app, context, "import", "Build a route graph from other data (kinds: trajectory)",
+      app, context, "import", "Build a route graph from other data (kinds: " + kind_names() + ")",
       [](CLI::App& sub, ImportOptions& o) {
-        sub.add_option("KIND", o.kind, "what INPUT is: trajectory")->required();
-        sub.add_option("INPUT", o.input, "input file (trajectory: CARMEN .log/.clf, optionally gzip, or CSV drive)")
-            ->required();
+        std::string what;
+        for (const Kind& kind : kinds()) what += (what.empty() ? "" : "; ") + kind.name + ": " + kind.what;
+        sub.add_option("KIND", o.kind, "what INPUT is: " + kind_names())->required();
+        sub.add_option("INPUT", o.input, "input file (" + what + ")")->required();
         sub.add_option("-o,--output", o.output, "graph file to write (.rgx/.xml, .geojson/.json)")
             ->required()
             ->check(graph_path_validator());
         sub.add_option("--report-json", o.report_json, "also write the import report as JSON to FILE");
         sub.add_flag("--force", o.force, "write the graph even with error-level validation issues");
-        auto* group = sub.add_option_group("trajectory", "options of the trajectory kind");
-        group->add_option("--corners", o.corner_finder,
-                          "corner finder: generalizer (the localizer's route generalizer, default) or simplify "
-                          "(Douglas-Peucker, then gentle bends removed)")
-            ->check(CLI::IsMember({"generalizer", "simplify"}));
-        group->add_option("--merge-radius", o.trajectory.merge_radius_m,
-                          "metres: closer points are one node, closer to a corridor lie on it "
-                          "(default 1.5 with generalizer corners, 2.5 with simplify)")
+        sub.add_option("--default-width", o.common.default_width_m,
+                       "metres: width of corridors the input gives none (trajectory: default 2)")
             ->check(positive_metres());
-        group->add_option("--min-corner-deg", o.trajectory.min_corner_deg,
-                          "degrees: smaller bends are corridor geometry, not corners (default 30)")
-            ->check(CLI::Range(1.0, 179.0));
-        group->add_option("--min-length", o.trajectory.min_length_m,
-                          "metres, simplify corners: shorter corridors are dropped or contracted (default 3)")
-            ->check(positive_metres());
-        group->add_option("--default-width", o.trajectory.default_width_m,
-                          "metres: width of corridors without side readings (default 2)")
-            ->check(positive_metres());
-        group->add_option("--name", o.trajectory.graph_name, "graph name (default: the input's file name)");
-        group->add_flag("--skip-bad-lines", o.skip_bad_lines, "skip malformed input lines (counted) instead of failing");
+        sub.add_option("--name", o.common.graph_name, "graph name (default: the input's file name)");
+        sub.add_flag("--skip-bad-lines", o.common.skip_bad_lines,
+                     "skip malformed input lines (counted) instead of failing");
+        for (const Kind& kind : kinds())
+          if (kind.add_options) kind.add_options(sub);
       },
       run_import);
 }
