@@ -1,0 +1,69 @@
+#pragma once
+// SVG centre-line reader: each drawn shape of an SVG (svg_shapes.hpp) becomes one SourceLine
+// in metres of the local frame, ready for build_graph (polylines.hpp).
+//
+// Frame: local x = s * svg_x, local y = -s * svg_y (SVG y points down, local y north), with s
+// metres per root user unit; SVG (0, 0) is the local origin. With two control points the
+// drawing is instead placed by the similarity transform (rotation, uniform scale,
+// translation of the y-flipped drawing) that maps them onto their geodetic positions, in the
+// ENU frame (routegraph::geo::LocalFrame) tangent at the first control point.
+//
+// Per shape (own attribute first, else the nearest enclosing <g> that has it):
+//   id        "svg:<tag>#<id>", or "svg:<tag>#<index>" without an id attribute; subpaths after
+//             the first of a <path> append "/<n>" (n = 2, 3, ...)
+//   width     data-width-m (metres). stroke-width is NOT used: it is how the line is drawn.
+//   oneway    data-oneway: true/yes/1 (drawing direction), -1/reverse (against it), false/no/0
+//   level     data-level (free text)
+//   name      the element's own <title>, else data-name
+//   skipped   data-centreline="false" (e.g. a scale bar or a note)
+// Closed shapes (polygon, rect, Z) repeat their first point at the end: a loop corridor.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "routegraph/importers/polylines.hpp"
+#include "routegraph/importers/svg_shapes.hpp"
+#include "routegraph/model/graph.hpp"
+
+namespace routegraph::importers {
+
+/// A drawing point with its known geodetic position.
+struct SvgControlPoint {
+  model::Vec2 svg{0.0, 0.0};  ///< root user units (as SvgShape::points)
+  double lat = 0.0;           ///< degrees, WGS84
+  double lon = 0.0;           ///< degrees, WGS84
+};
+
+struct SvgLineOptions {
+  /// Metres per root user unit (> 0). Unset: taken from the shapes carrying data-length-m
+  /// (metres of the drawn outline; closed shapes: the perimeter), which must agree within 1 %.
+  /// Ignored when control points are given (they fix the scale).
+  std::optional<double> scale_m_per_unit;
+  /// Empty, or exactly two control points at distinct drawing positions: geo-referencing.
+  std::vector<SvgControlPoint> control_points;
+  SvgReadOptions read;  ///< flattening tolerance (root user units)
+};
+
+struct SvgLines {
+  std::vector<SourceLine> lines;            ///< document order, metres, local frame
+  double scale_m_per_unit = 0.0;            ///< the scale used
+  std::string scale_from;                   ///< "--scale", "data-length-m on <id>", "control points"
+  std::optional<model::GeoOrigin> origin;   ///< set with control points: the first one's position
+  double rotation_deg = 0.0;                ///< counter-clockwise turn from drawing to local axes
+};
+
+/// Reads the SVG file at `path` as centre lines. Throws InputError naming the file for
+/// everything read_svg_shapes refuses, for "no scale: give --scale or mark an element with
+/// data-length-m", for data-length-m values that disagree or are not positive, for bad
+/// data-width-m / data-oneway values and for a drawing with no centre line. Throws
+/// ContractError for a non-positive or non-finite scale, a number of control points other
+/// than 0 or 2, control points at the same drawing position or the same geodetic position,
+/// or lat/lon out of range.
+SvgLines read_svg_lines(const std::filesystem::path& path, const SvgLineOptions& options = {});
+
+/// The same from shapes already read; `source` names the file in errors.
+SvgLines svg_lines_from_shapes(const SvgDrawing& drawing, const std::string& source,
+                               const SvgLineOptions& options = {});
+
+}  // namespace routegraph::importers
