@@ -10,3 +10,8 @@ foreach(source ${benches})
   target_compile_definitions(${name} PRIVATE ROUTEGRAPH_SHARED_DATA="${ROUTEGRAPH_SHARED_DATA}"
                              ROUTEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+# The streaming OSM reader on a synthetic file of a million nodes (importers/osm).
+if(TARGET routegraph::importers_osm)
+  add_executable(osm_read_driver osm_read_driver.cpp)
+  target_link_libraries(osm_read_driver PRIVATE routegraph::importers_osm)
+endif()
