@@ -1,0 +1,280 @@
+// From noded lines to straight corridors: the vertex graph (one edge per pair of consecutive
+// vertices, shared by overlapping lines), chains between junction vertices, and their
+// straightening at bends and by Douglas-Peucker.
+#include <algorithm>
+#include <numbers>
+#include <unordered_map>
+
+#include "internal.hpp"
+#include "routegraph/geometry/intersect.hpp"
+
+namespace routegraph::importers::detail {
+
+double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 d = b - a;
+  const double squared = d.squaredNorm();
+  const double t = squared > 0.0 ? std::clamp((p - a).dot(d) / squared, 0.0, 1.0) : 0.0;
+  return (a + t * d - p).norm();
+}
+
+double turn_deg(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const Vec2 in = b - a, out = c - b;
+  return std::abs(std::atan2(in.x() * out.y() - in.y() * out.x(), in.dot(out))) * 180.0 / std::numbers::pi;
+}
+
+std::vector<std::uint32_t> merge_lines(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
+  std::vector<std::uint32_t> result;
+  result.reserve(a.size() + b.size());
+  std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(result));
+  return result;
+}
+
+namespace {
+
+// One edge of the vertex graph: a segment between two consecutive vertices of some lines.
+struct Edge {
+  std::uint32_t a = 0, b = 0;  // in the direction of the first line that has it
+  Attributes attributes;       // forward = a -> b
+  std::vector<std::uint32_t> lines;
+};
+
+// A maximal path of edges through vertices that are not nodes.
+struct Chain {
+  std::vector<std::uint32_t> vertices;  // first and last are nodes (equal for a ring)
+  std::vector<std::uint32_t> edges;     // edges[k] joins vertices[k] and vertices[k + 1]
+  Attributes attributes;                // forward = along `vertices`
+  std::vector<std::uint32_t> lines;
+  double tolerance = 0.0;  // straightening tolerance, reduced where corridors crossed
+};
+
+bool allows(const Edge& edge, std::uint32_t from) { return from == edge.a ? edge.attributes.forward : edge.attributes.backward; }
+
+std::uint32_t other_end(const Edge& edge, std::uint32_t v) { return v == edge.a ? edge.b : edge.a; }
+
+std::vector<Edge> make_edges(const std::vector<CleanLine>& lines, const Noded& noded) {
+  std::vector<Edge> edges;
+  std::unordered_map<std::uint64_t, std::uint32_t> index;
+  for (std::uint32_t l = 0; l < lines.size(); ++l) {
+    const auto& sequence = noded.sequences[l];
+    for (std::size_t k = 0; k + 1 < sequence.size(); ++k) {
+      const std::uint32_t u = sequence[k], v = sequence[k + 1];
+      const std::uint64_t key = (std::uint64_t(std::min(u, v)) << 32) | std::max(u, v);
+      auto [it, added] = index.try_emplace(key, static_cast<std::uint32_t>(edges.size()));
+      if (added) {
+        Edge edge{u, v, {}, {}};
+        edge.attributes.forward = edge.attributes.backward = false;
+        edges.push_back(std::move(edge));
+      }
+      Edge& edge = edges[it->second];
+      Attributes& attributes = edge.attributes;
+      if (!lines[l].oneway || u == edge.a) attributes.forward = true;
+      if (!lines[l].oneway || u == edge.b) attributes.backward = true;
+      if (lines[l].width && (!attributes.width || *lines[l].width > *attributes.width)) attributes.width = lines[l].width;
+      if (!attributes.name) attributes.name = lines[l].name;
+      if (!attributes.level) attributes.level = lines[l].level;
+      if (edge.lines.empty() || edge.lines.back() != l) edge.lines.push_back(l);
+    }
+  }
+  for (Edge& edge : edges) {
+    std::sort(edge.lines.begin(), edge.lines.end());
+    edge.lines.erase(std::unique(edge.lines.begin(), edge.lines.end()), edge.lines.end());
+  }
+  return edges;
+}
+
+// Walks from the edges in first-seen order; vertices that are not nodes (degree 2, equal
+// attributes on both sides, directions continuing) are passed through.
+std::vector<Chain> make_chains(const std::vector<Edge>& edges, std::size_t vertex_count, double tolerance) {
+  std::vector<std::uint32_t> offsets(vertex_count + 1, 0), incident(2 * edges.size());
+  for (const Edge& edge : edges) ++offsets[edge.a + 1], ++offsets[edge.b + 1];
+  for (std::size_t v = 0; v < vertex_count; ++v) offsets[v + 1] += offsets[v];
+  {
+    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    for (std::uint32_t e = 0; e < edges.size(); ++e) incident[fill[edges[e].a]++] = e, incident[fill[edges[e].b]++] = e;
+  }
+  std::vector<char> is_node(vertex_count, 0);
+  for (std::uint32_t v = 0; v < vertex_count; ++v) {
+    if (offsets[v + 1] - offsets[v] != 2) {
+      is_node[v] = 1;
+      continue;
+    }
+    const Edge& in = edges[incident[offsets[v]]];
+    const Edge& out = edges[incident[offsets[v] + 1]];
+    const std::uint32_t u = other_end(in, v), w = other_end(out, v);
+    const bool continues = allows(in, u) == allows(out, v) && allows(in, v) == allows(out, w);
+    is_node[v] = !(continues && in.attributes.same_except_direction(out.attributes) && u != w);
+  }
+  auto next_edge = [&](std::uint32_t v, std::uint32_t previous) {
+    const std::uint32_t first = incident[offsets[v]];
+    return first == previous ? incident[offsets[v] + 1] : first;
+  };
+
+  std::vector<char> visited(edges.size(), 0);
+  std::vector<Chain> chains;
+  for (std::uint32_t e = 0; e < edges.size(); ++e) {
+    if (visited[e]) continue;
+    visited[e] = 1;
+    std::vector<std::uint32_t> forward{edges[e].a, edges[e].b}, backward, forward_edges{e}, backward_edges;
+    bool ring = false;
+    for (std::uint32_t v = edges[e].b, previous = e; !is_node[v];) {
+      const std::uint32_t edge = next_edge(v, previous);
+      if (edge == e) {
+        ring = true;
+        break;
+      }
+      visited[edge] = 1;
+      v = other_end(edges[edge], v);
+      previous = edge;
+      forward.push_back(v);
+      forward_edges.push_back(edge);
+    }
+    if (ring) is_node[edges[e].a] = 1;  // a ring without junctions starts and ends at its first vertex
+    for (std::uint32_t v = edges[e].a, previous = e; !is_node[v];) {
+      const std::uint32_t edge = next_edge(v, previous);
+      visited[edge] = 1;
+      v = other_end(edges[edge], v);
+      previous = edge;
+      backward.push_back(v);
+      backward_edges.push_back(edge);
+    }
+    Chain chain;
+    chain.vertices.assign(backward.rbegin(), backward.rend());
+    chain.vertices.insert(chain.vertices.end(), forward.begin(), forward.end());
+    chain.edges.assign(backward_edges.rbegin(), backward_edges.rend());
+    chain.edges.insert(chain.edges.end(), forward_edges.begin(), forward_edges.end());
+    chain.attributes = edges[e].attributes;  // all edges of a chain agree; directions: see build_corridors
+    chain.tolerance = tolerance;
+    chains.push_back(std::move(chain));
+  }
+  return chains;
+}
+
+// Split points of a chain (indices into its vertices, first and last included): every vertex
+// turning by more than the threshold, then Douglas-Peucker within the chain's tolerance.
+std::vector<std::size_t> straighten(const Chain& chain, const std::vector<Vec2>& positions, double bend_threshold_deg) {
+  const auto& v = chain.vertices;
+  auto at = [&](std::size_t i) -> const Vec2& { return positions[v[i]]; };
+  std::vector<std::size_t> bends{0};
+  for (std::size_t i = 1; i + 1 < v.size(); ++i)
+    if (turn_deg(at(i - 1), at(i), at(i + 1)) > bend_threshold_deg) bends.push_back(i);
+  bends.push_back(v.size() - 1);
+
+  std::vector<std::size_t> splits{0};
+  for (std::size_t b = 0; b + 1 < bends.size(); ++b) {
+    // Explicit stack: lines may have a million points.
+    std::vector<std::pair<std::size_t, std::size_t>> stack{{bends[b], bends[b + 1]}};
+    std::vector<std::size_t> found;
+    while (!stack.empty()) {
+      const auto [first, last] = stack.back();
+      stack.pop_back();
+      if (last - first < 2) continue;
+      const bool closed = (at(last) - at(first)).norm() <= 1e-9;  // a ring: the chord is a point
+      double worst = -1.0;
+      std::size_t worst_index = first;
+      for (std::size_t i = first + 1; i < last; ++i) {
+        const double d = closed ? (at(i) - at(first)).norm() : distance_to_segment(at(i), at(first), at(last));
+        if (d > worst) worst = d, worst_index = i;
+      }
+      if (!closed && worst <= chain.tolerance) continue;
+      found.push_back(worst_index);
+      stack.emplace_back(first, worst_index);
+      stack.emplace_back(worst_index, last);
+    }
+    std::sort(found.begin(), found.end());
+    splits.insert(splits.end(), found.begin(), found.end());
+    splits.push_back(bends[b + 1]);
+  }
+  return splits;
+}
+
+// Two segments with the same end points (in either direction): duplicates, not a crossing.
+bool same_ends(const geometry::TaggedPolyline& a, const geometry::TaggedPolyline& b) {
+  const auto& p = a.points;
+  const auto& q = b.points;
+  return (p[0] == q[0] && p[1] == q[1]) || (p[0] == q[1] && p[1] == q[0]);
+}
+
+void emit_corridors(const Chain& chain, const std::vector<std::size_t>& splits, const std::vector<Vec2>& positions,
+                    std::vector<WorkCorridor>& corridors) {
+  for (std::size_t s = 0; s + 1 < splits.size(); ++s) {
+    WorkCorridor corridor;
+    corridor.from = chain.vertices[splits[s]];
+    corridor.to = chain.vertices[splits[s + 1]];
+    corridor.attributes = chain.attributes;
+    corridor.lines = chain.lines;
+    for (std::size_t i = splits[s] + 1; i < splits[s + 1]; ++i) corridor.shape.push_back(positions[chain.vertices[i]]);
+    corridors.push_back(std::move(corridor));
+  }
+}
+
+}  // namespace
+
+WorkGraph build_corridors(const std::vector<CleanLine>& lines, const Noded& noded, const BuildOptions& options,
+                          std::size_t& bends, bool& crossings_left) {
+  const std::vector<Edge> edges = make_edges(lines, noded);
+  std::vector<Chain> chains = make_chains(edges, noded.positions.size(), options.straighten_tolerance_m);
+  for (Chain& chain : chains) {  // directions relative to the chain, provenance from all its edges
+    const Edge& first = edges[chain.edges.front()];
+    chain.attributes.forward = allows(first, chain.vertices[0]);
+    chain.attributes.backward = allows(first, chain.vertices[1]);
+    for (std::uint32_t e : chain.edges) chain.lines.insert(chain.lines.end(), edges[e].lines.begin(), edges[e].lines.end());
+    std::sort(chain.lines.begin(), chain.lines.end());
+    chain.lines.erase(std::unique(chain.lines.begin(), chain.lines.end()), chain.lines.end());
+  }
+
+  // Straighten; where a straightened corridor crosses another one (it cut a corner of the
+  // line past some other line), straighten both chains again with a quarter of the tolerance,
+  // down to keeping every vertex (the noded lines themselves do not cross).
+  std::vector<std::vector<std::size_t>> splits(chains.size());
+  for (std::size_t c = 0; c < chains.size(); ++c) splits[c] = straighten(chains[c], noded.positions, options.bend_threshold_deg);
+  for (int round = 0; round < 8; ++round) {
+    std::vector<geometry::TaggedPolyline> segments;
+    std::vector<std::uint32_t> chain_of;
+    for (std::uint32_t c = 0; c < chains.size(); ++c)
+      for (std::size_t s = 0; s + 1 < splits[c].size(); ++s) {
+        segments.push_back({segments.size(),
+                            {noded.positions[chains[c].vertices[splits[c][s]]], noded.positions[chains[c].vertices[splits[c][s + 1]]]}});
+        chain_of.push_back(c);
+      }
+    geometry::IntersectOptions intersect_options;
+    intersect_options.endpoint_tolerance_m = 1e-9;
+    std::vector<char> redo(chains.size(), 0);
+    bool any = false;
+    crossings_left = false;
+    for (const geometry::Crossing& crossing : geometry::intersect(segments, intersect_options)) {
+      const std::uint32_t a = chain_of[crossing.tag_a], b = chain_of[crossing.tag_b];
+      if (levels_conflict(chains[a].attributes.level, chains[b].attributes.level)) continue;
+      if (same_ends(segments[crossing.tag_a], segments[crossing.tag_b])) continue;  // duplicates, merged later
+      crossings_left = true;
+      for (std::uint32_t c : {a, b})
+        if (chains[c].tolerance > 0.0) redo[c] = 1, any = true;
+    }
+    if (!any) break;
+    for (std::size_t c = 0; c < chains.size(); ++c) {
+      if (!redo[c]) continue;
+      chains[c].tolerance = chains[c].tolerance < 1e-3 ? 0.0 : chains[c].tolerance / 4.0;
+      splits[c] = straighten(chains[c], noded.positions, options.bend_threshold_deg);
+    }
+  }
+
+  WorkGraph graph;
+  graph.nodes.resize(noded.positions.size());
+  for (std::size_t v = 0; v < noded.positions.size(); ++v) graph.nodes[v].position = noded.positions[v];
+  // Levels and first-seen ranks of vertices, from the lines in input order.
+  std::vector<char> seen(noded.positions.size(), 0);
+  std::uint64_t rank = 0;
+  for (std::uint32_t l = 0; l < lines.size(); ++l)
+    for (std::uint32_t v : noded.sequences[l]) {
+      if (!seen[v]) seen[v] = 1, graph.nodes[v].rank = rank++;
+      if (!graph.nodes[v].level) graph.nodes[v].level = lines[l].level;
+    }
+  bends = 0;
+  for (std::size_t c = 0; c < chains.size(); ++c) {
+    bends += splits[c].size() - 2;
+    for (std::size_t s = 1; s + 1 < splits[c].size(); ++s) graph.nodes[chains[c].vertices[splits[c][s]]].bend = true;
+    emit_corridors(chains[c], splits[c], noded.positions, graph.corridors);
+  }
+  return graph;
+}
+
+}  // namespace routegraph::importers::detail

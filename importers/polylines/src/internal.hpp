@@ -1,0 +1,112 @@
+#pragma once
+// Internal stages of build_graph (not installed). Data flows:
+//   SourceLine -> CleanLine (clean.cpp) -> Noded (noding.cpp: shared vertices, crossings,
+//   snaps) -> chains and straight corridors in a WorkGraph (chains.cpp) -> graph clean-up
+//   passes (cleanup.cpp) -> model::Graph (builder.cpp).
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "routegraph/importers/polylines.hpp"
+
+namespace routegraph::importers::detail {
+
+using model::Vec2;
+
+/// Strings (levels, names) as small integers; 0 means "none".
+class StringTable {
+ public:
+  int intern(const std::optional<std::string>& text);
+  const std::string& text(int id) const { return texts_.at(static_cast<std::size_t>(id - 1)); }
+
+ private:
+  std::vector<std::string> texts_;
+  std::unordered_map<std::string, int> ids_;
+};
+
+/// A line that survived cleaning: finite, no consecutive duplicates, >= 2 points.
+struct CleanLine {
+  std::uint32_t input = 0;       // index into the input vector (provenance, report)
+  std::vector<Vec2> points;
+  std::optional<double> width;   // positive and finite, else unset
+  bool oneway = false;
+  int level = 0;                 // StringTable id
+  int name = 0;                  // StringTable id
+};
+
+/// Two levels conflict (a bridge, not a meeting) when both are set and differ.
+inline bool levels_conflict(int a, int b) { return a != 0 && b != 0 && a != b; }
+
+/// The attributes that must agree for two pieces of line to form one corridor.
+struct Attributes {
+  bool forward = true;   // the piece may be driven in its own direction
+  bool backward = true;  // ... and against it
+  std::optional<double> width;
+  int name = 0;
+  int level = 0;
+  bool same_except_direction(const Attributes& other) const {
+    return width == other.width && name == other.name && level == other.level;
+  }
+};
+
+/// Lines after noding: every shared vertex, crossing and snap point is a common vertex id.
+struct Noded {
+  std::vector<Vec2> positions;                      // per vertex id, metres
+  std::vector<std::vector<std::uint32_t>> sequences;// per clean line: its vertex ids in order
+  std::size_t crossings = 0;
+  std::size_t snapped_ends = 0;
+};
+
+/// Shared vertices (within 1e-9 m), crossings (through routegraph::geometry::intersect, one
+/// tag per segment so that self-crossings count) and snapping of line ends.
+Noded node_lines(const std::vector<CleanLine>& lines, double snap_tolerance_m);
+
+struct WorkNode {
+  Vec2 position{0.0, 0.0};
+  int level = 0;
+  std::uint64_t rank = 0;  // first-seen order (output ids sort by it)
+  bool bend = false;       // made by straightening: never dissolved again
+  bool alive = true;
+};
+
+struct WorkCorridor {
+  std::uint32_t from = 0, to = 0;  // WorkNode indices
+  Attributes attributes;           // forward = from -> to
+  std::vector<std::uint32_t> lines;// clean line indices, sorted, unique
+  std::vector<Vec2> shape;         // original line points strictly between from and to
+  bool alive = true;
+};
+
+struct WorkGraph {
+  std::vector<WorkNode> nodes;
+  std::vector<WorkCorridor> corridors;
+};
+
+/// Chains between junctions (degree-2 vertices with equal attributes dissolved), straightened
+/// into corridors at bends and by Douglas-Peucker within the tolerance; chains whose
+/// straightened corridors cross something are straightened again more tightly. bends: nodes
+/// made inside chains; crossings_left: some corridors still cross (e.g. after a snap moved an
+/// end), for split_at_crossings.
+WorkGraph build_corridors(const std::vector<CleanLine>& lines, const Noded& noded, const BuildOptions& options,
+                          std::size_t& bends, bool& crossings_left);
+
+/// Point-to-segment distance, metres.
+double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b);
+/// Absolute turn at b of the path a -> b -> c, degrees in [0, 180].
+double turn_deg(const Vec2& a, const Vec2& b, const Vec2& c);
+/// Sorted union of two sorted unique index lists.
+std::vector<std::uint32_t> merge_lines(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b);
+
+// Clean-up passes over the WorkGraph (cleanup.cpp). Each returns what it counted.
+std::size_t consolidate(WorkGraph& graph, double tolerance_m);       // nodes merged away
+std::size_t split_at_crossings(WorkGraph& graph);                    // crossing nodes made
+void round_and_merge(WorkGraph& graph);                              // 1 mm grid
+std::size_t drop_fragments(WorkGraph& graph, double min_length_m);  // corridors dropped
+void dissolve_straight_nodes(WorkGraph& graph, double bend_threshold_deg, double tolerance_m);
+void merge_duplicates(WorkGraph& graph);
+std::size_t keep_largest(WorkGraph& graph);                          // nodes dropped
+
+}  // namespace routegraph::importers::detail

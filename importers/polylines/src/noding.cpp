@@ -1,0 +1,240 @@
+// Noding: after this stage, lines meet only at common vertex ids. Shared vertices are found
+// with a hash grid (1e-9 m), crossings with routegraph::geometry::intersect (CGAL exact
+// predicates), near misses by snapping line ends onto the nearest other line.
+#include <algorithm>
+#include <tuple>
+
+#include "internal.hpp"
+#include "routegraph/geometry/intersect.hpp"
+#include "spatial_grid.hpp"
+
+namespace routegraph::importers::detail {
+namespace {
+
+constexpr double kShared = 1e-9;    // metres: vertices this close are one vertex
+constexpr double kOnVertex = 1e-7;  // metres: a meeting this close to a segment end is at that end
+constexpr std::uint32_t kNoVertex = 0xffffffffu;
+
+// Vertex ids in order of creation; get() returns the existing vertex within kShared.
+class VertexRegistry {
+ public:
+  explicit VertexRegistry(std::vector<Vec2>& positions) : positions_(positions), grid_(1e-6) {}
+
+  std::uint32_t get(const Vec2& p) {
+    std::uint32_t found = kNoVertex;
+    grid_.near(p, kShared, [&](std::uint32_t v) {
+      if ((positions_[v] - p).norm() <= kShared && v < found) found = v;  // lowest id: deterministic
+    });
+    if (found != kNoVertex) return found;
+    positions_.push_back(p);
+    const auto id = static_cast<std::uint32_t>(positions_.size() - 1);
+    grid_.insert(p, id);
+    return id;
+  }
+
+ private:
+  std::vector<Vec2>& positions_;
+  SpatialGrid grid_;
+};
+
+// A point to be put into segment `segment` of line `line` at parameter t in (0, 1).
+struct Insertion {
+  std::uint32_t line = 0, segment = 0;
+  double t = 0.0;
+  Vec2 point{0.0, 0.0};
+  std::uint32_t vertex = kNoVertex;  // known vertex (snapping); else looked up from point
+  bool operator<(const Insertion& o) const { return std::tie(line, segment, t) < std::tie(o.line, o.segment, o.t); }
+};
+
+double parameter_on(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 d = b - a;
+  const double squared = d.squaredNorm();
+  return squared > 0.0 ? std::clamp((p - a).dot(d) / squared, 0.0, 1.0) : 0.0;
+}
+
+void drop_consecutive_duplicates(std::vector<std::uint32_t>& sequence) {
+  sequence.erase(std::unique(sequence.begin(), sequence.end()), sequence.end());
+}
+
+// Crossings between segments of lines that do not share a vertex there. Every segment is its
+// own polyline (tag = global segment index), so a line crossing itself is found too, while
+// consecutive segments (sharing their vertex, excluded by the end point tolerance) are not.
+std::vector<Insertion> crossing_insertions(const std::vector<CleanLine>& lines) {
+  std::vector<geometry::TaggedPolyline> segments;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> owner;  // (line, segment) per tag
+  for (std::uint32_t l = 0; l < lines.size(); ++l)
+    for (std::uint32_t k = 0; k + 1 < lines[l].points.size(); ++k) {
+      segments.push_back({segments.size(), {lines[l].points[k], lines[l].points[k + 1]}});
+      owner.emplace_back(l, k);
+    }
+  geometry::IntersectOptions options;
+  options.endpoint_tolerance_m = kShared;
+  std::vector<Insertion> insertions;
+  for (const geometry::Crossing& crossing : geometry::intersect(segments, options)) {
+    const std::size_t tags[2] = {crossing.tag_a, crossing.tag_b};
+    if (levels_conflict(lines[owner[tags[0]].first].level, lines[owner[tags[1]].first].level)) continue;  // bridge
+    // A meeting at a segment end (a T, a vertex on the other line) is put exactly on that end
+    // so that the vertex registry makes it one vertex.
+    Vec2 point = crossing.point;
+    for (std::size_t tag : tags)
+      for (const Vec2& end : segments[tag].points)
+        if ((point - end).norm() <= kOnVertex) point = end;
+    for (std::size_t tag : tags) {
+      const Vec2& a = segments[tag].points[0];
+      const Vec2& b = segments[tag].points[1];
+      if ((point - a).norm() <= kShared || (point - b).norm() <= kShared) continue;
+      insertions.push_back({owner[tag].first, owner[tag].second, parameter_on(point, a, b), point, kNoVertex});
+    }
+  }
+  std::sort(insertions.begin(), insertions.end());
+  return insertions;
+}
+
+// Union-find over vertex ids: a snapped end is merged into its projection (the root keeps
+// its position).
+struct VertexForest {
+  std::vector<std::uint32_t> parent;
+  std::uint32_t find(std::uint32_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  }
+  void grow(std::size_t size) {
+    for (std::size_t v = parent.size(); v < size; ++v) parent.push_back(static_cast<std::uint32_t>(v));
+  }
+};
+
+// For each vertex, the lines through it (CSR), to tell whether an end is already on a line.
+struct LinesAtVertex {
+  std::vector<std::uint32_t> offsets, lines;
+  LinesAtVertex(const std::vector<std::vector<std::uint32_t>>& sequences, std::size_t vertices) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    for (std::uint32_t l = 0; l < sequences.size(); ++l)
+      for (std::uint32_t v : sequences[l]) pairs.emplace_back(v, l);
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    offsets.assign(vertices + 1, 0);
+    for (const auto& [v, l] : pairs) ++offsets[v + 1];
+    for (std::size_t v = 0; v < vertices; ++v) offsets[v + 1] += offsets[v];
+    for (const auto& pair : pairs) lines.push_back(pair.second);
+  }
+  bool has(std::uint32_t vertex, std::uint32_t line) const {
+    if (vertex + 1 >= offsets.size()) return false;  // made after the index was built
+    return std::binary_search(lines.begin() + offsets[vertex], lines.begin() + offsets[vertex + 1], line);
+  }
+};
+
+// Snaps every line end lying within `tolerance` of another line (and not on it) onto the
+// nearest point of that line; returns the number of snapped ends.
+std::size_t snap_ends(const std::vector<CleanLine>& lines, double tolerance, VertexRegistry& registry,
+                      std::vector<Vec2>& positions, std::vector<std::vector<std::uint32_t>>& sequences) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> segments;  // (line, index in sequence)
+  double total_length = 0.0;
+  for (std::uint32_t l = 0; l < sequences.size(); ++l)
+    for (std::uint32_t j = 0; j + 1 < sequences[l].size(); ++j) {
+      segments.emplace_back(l, j);
+      total_length += (positions[sequences[l][j + 1]] - positions[sequences[l][j]]).norm();
+    }
+  if (segments.empty()) return 0;
+  // Cells no smaller than the search radius; about one segment long so that a segment sits in
+  // a handful of cells.
+  SpatialGrid grid(std::max(tolerance, total_length / double(segments.size())));
+  for (std::uint32_t s = 0; s < segments.size(); ++s) {
+    const auto& [l, j] = segments[s];
+    grid.insert_segment(positions[sequences[l][j]], positions[sequences[l][j + 1]], s);
+  }
+  const LinesAtVertex lines_at(sequences, positions.size());
+  VertexForest forest;
+  forest.grow(positions.size());
+  std::vector<Insertion> insertions;
+  std::size_t snapped = 0;
+
+  for (std::uint32_t l = 0; l < sequences.size(); ++l) {
+    for (std::uint32_t end_vertex : {sequences[l].front(), sequences[l].back()}) {
+      const std::uint32_t v = forest.find(end_vertex);
+      const Vec2 p = positions[v];
+      double best_distance = tolerance;
+      std::uint32_t best = kNoVertex;
+      double best_t = 0.0;
+      grid.near(p, tolerance, [&](std::uint32_t s) {
+        const auto& [other, j] = segments[s];
+        if (other == l || levels_conflict(lines[l].level, lines[other].level)) return;
+        if (lines_at.has(end_vertex, other) || lines_at.has(v, other)) return;  // already on it
+        const Vec2& a = positions[forest.find(sequences[other][j])];
+        const Vec2& b = positions[forest.find(sequences[other][j + 1])];
+        const double t = parameter_on(p, a, b);
+        const double distance = (a + t * (b - a) - p).norm();
+        if (distance < best_distance || (distance == best_distance && s < best)) {
+          best_distance = distance;
+          best = s;
+          best_t = t;
+        }
+      });
+      if (best == kNoVertex || best_distance <= kShared) continue;
+      const auto& [other, j] = segments[best];
+      const std::uint32_t a = forest.find(sequences[other][j]);
+      const std::uint32_t b = forest.find(sequences[other][j + 1]);
+      const Vec2 q = positions[a] + best_t * (positions[b] - positions[a]);
+      std::uint32_t target = a;
+      if ((q - positions[b]).norm() <= kOnVertex) {
+        target = b;
+      } else if ((q - positions[a]).norm() > kOnVertex) {
+        target = registry.get(q);
+        forest.grow(positions.size());
+        insertions.push_back({other, j, best_t, q, target});
+      }
+      target = forest.find(target);
+      if (target == v) continue;
+      forest.parent[v] = target;
+      ++snapped;
+    }
+  }
+
+  std::sort(insertions.begin(), insertions.end());
+  std::size_t next = 0;
+  for (std::uint32_t l = 0; l < sequences.size(); ++l) {
+    std::vector<std::uint32_t> result;
+    const auto& sequence = sequences[l];
+    for (std::uint32_t j = 0; j < sequence.size(); ++j) {
+      result.push_back(forest.find(sequence[j]));
+      for (; next < insertions.size() && insertions[next].line == l && insertions[next].segment == j; ++next)
+        result.push_back(forest.find(insertions[next].vertex));
+    }
+    drop_consecutive_duplicates(result);
+    sequences[l] = std::move(result);
+  }
+  return snapped;
+}
+
+}  // namespace
+
+Noded node_lines(const std::vector<CleanLine>& lines, double snap_tolerance_m) {
+  Noded noded;
+  VertexRegistry registry(noded.positions);
+  const std::vector<Insertion> insertions = crossing_insertions(lines);
+
+  // Vertex ids in first-seen order: lines in input order, points (and crossings) along them.
+  std::vector<std::uint32_t> crossing_vertices;
+  std::size_t next = 0;
+  noded.sequences.resize(lines.size());
+  for (std::uint32_t l = 0; l < lines.size(); ++l) {
+    auto& sequence = noded.sequences[l];
+    const auto& points = lines[l].points;
+    for (std::uint32_t k = 0; k < points.size(); ++k) {
+      sequence.push_back(registry.get(points[k]));
+      for (; next < insertions.size() && insertions[next].line == l && insertions[next].segment == k; ++next) {
+        sequence.push_back(registry.get(insertions[next].point));
+        crossing_vertices.push_back(sequence.back());
+      }
+    }
+    drop_consecutive_duplicates(sequence);
+  }
+  std::sort(crossing_vertices.begin(), crossing_vertices.end());
+  noded.crossings = static_cast<std::size_t>(
+      std::unique(crossing_vertices.begin(), crossing_vertices.end()) - crossing_vertices.begin());
+
+  if (snap_tolerance_m > 0.0)
+    noded.snapped_ends = snap_ends(lines, snap_tolerance_m, registry, noded.positions, noded.sequences);
+  return noded;
+}
+
+}  // namespace routegraph::importers::detail
