@@ -32,6 +32,15 @@ bool is_not_rendered(std::string_view tag) {
          tag == "script" || tag == "foreignObject";
 }
 
+/// display="none" or style="...display:none..." hides the element and everything in it.
+bool is_hidden(const XMLElement& element) {
+  const char* display = element.Attribute("display");
+  if (display && std::string_view(display) == "none") return true;
+  std::string style = element.Attribute("style") ? element.Attribute("style") : "";
+  std::erase_if(style, [](char c) { return c == ' ' || c == '\t'; });
+  return style.find("display:none") != std::string::npos;
+}
+
 bool is_shape(std::string_view tag) {
   return tag == "line" || tag == "polyline" || tag == "polygon" || tag == "rect" || tag == "path";
 }
@@ -118,7 +127,7 @@ class ShapeReader {
 
   void walk(const XMLElement& element, Affine to_root, const std::map<std::string, std::string>& inherited) {
     const std::string tag(local_name(element.Name()));
-    if (is_not_rendered(tag)) return;
+    if (is_not_rendered(tag) || is_hidden(element)) return;
     const bool shape = is_shape(tag);
     if (shape) ++shape_count_;
     const char* id = element.Attribute("id");

@@ -212,7 +212,8 @@ TEST(SvgShapes, ViewBoxMapsToTheViewport) {
 }
 
 TEST(SvgShapes, HiddenDefinitionsAreNotShapes) {
-  const auto d = shapes_of(R"~(<defs><path id="x" d="M0 0 L 1 1"/></defs><line x2="1"><title>Hall</title></line>)~");
+  const auto d = shapes_of(R"~(<defs><path id="x" d="M0 0 L 1 1"/></defs><line x2="1"><title>Hall</title></line>
+    <g style="fill: red; display: none"><line x2="2"/></g><line x2="3" display="none"/>)~");
   ASSERT_EQ(d.shapes.size(), 1u);
   EXPECT_EQ(d.shapes[0].title, "Hall");
 }

@@ -54,7 +54,7 @@ struct SvgDrawing {
 };
 
 /// Reads the SVG file at `path`. Elements other than the five shapes (text, circle, use,
-/// image...) are ignored. Path data: M L H V Z C S Q T A and their relative forms, implicit
+/// image...) are ignored, and so is anything under display="none" or style="display:none". Path data: M L H V Z C S Q T A and their relative forms, implicit
 /// repeats and the compact number syntax ("1.5.5", "-1-2", arc flags without separators).
 /// Numbers may carry px, mm, cm, in, pt or pc (converted to px).
 /// Throws InputError (file, line, element, what) for unreadable files, malformed XML, a root
