@@ -1,0 +1,262 @@
+// Medial axis -> straight corridor lines: spur pruning, junction clusters, Douglas-Peucker.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <set>
+#include <utility>
+
+#include "internal.hpp"
+#include "routegraph/model/disjoint_sets.hpp"
+
+namespace routegraph::importers::occupancy_detail {
+namespace {
+
+using geometry::MedialAxis;
+using model::Vec2;
+
+// The medial axis as an undirected graph whose vertices can be removed.
+class AxisGraph {
+ public:
+  explicit AxisGraph(const MedialAxis& axis) : axis_(axis), neighbours_(axis.vertices.size()), alive_(axis.vertices.size(), 1) {
+    std::set<std::pair<std::size_t, std::size_t>> seen;
+    for (const auto& [a, b] : axis.edges)
+      if (a != b && seen.insert(std::minmax(a, b)).second) {
+        neighbours_[a].push_back(b);
+        neighbours_[b].push_back(a);
+      }
+    degree_.resize(neighbours_.size());
+    for (std::size_t v = 0; v < neighbours_.size(); ++v) degree_[v] = neighbours_[v].size();
+  }
+
+  std::size_t size() const { return neighbours_.size(); }
+  bool alive(std::size_t v) const { return alive_[v] != 0; }
+  std::size_t degree(std::size_t v) const { return degree_[v]; }
+  const Vec2& position(std::size_t v) const { return axis_.vertices[v]; }
+  double clearance(std::size_t v) const { return axis_.clearance[v]; }
+  double distance(std::size_t a, std::size_t b) const { return (position(a) - position(b)).norm(); }
+
+  template <class F>
+  void for_alive_neighbours(std::size_t v, F&& f) const {
+    for (std::size_t n : neighbours_[v])
+      if (alive_[n]) f(n);
+  }
+  // The alive neighbour of a degree-2 vertex other than `previous`.
+  std::size_t next_along(std::size_t v, std::size_t previous) const {
+    for (std::size_t n : neighbours_[v])
+      if (alive_[n] && n != previous) return n;
+    return previous;
+  }
+  void remove(std::size_t v) {
+    if (!alive_[v]) return;
+    alive_[v] = 0;
+    for (std::size_t n : neighbours_[v])
+      if (alive_[n]) --degree_[n];
+  }
+
+ private:
+  const MedialAxis& axis_;
+  std::vector<std::vector<std::size_t>> neighbours_;
+  std::vector<std::uint8_t> alive_;
+  std::vector<std::size_t> degree_;
+};
+
+// A walk from a vertex of degree != 2 along degree-2 vertices to the next such vertex.
+struct Chain {
+  std::vector<std::size_t> vertices;  // first and last are the ends (equal for a loop)
+  double length = 0.0;
+};
+
+Chain walk(const AxisGraph& graph, std::size_t start, std::size_t first_step) {
+  Chain chain{{start}, 0.0};
+  std::size_t previous = start, current = first_step;
+  while (true) {
+    chain.length += graph.distance(previous, current);
+    chain.vertices.push_back(current);
+    if (graph.degree(current) != 2 || current == start) break;
+    const std::size_t next = graph.next_along(current, previous);
+    previous = current;
+    current = next;
+  }
+  return chain;
+}
+
+// Removes leaf branches shorter than prune_factor x the clearance of the junction they hang
+// from, shortest first, until none is left. Never removes a junction's last two branches.
+std::size_t prune_spurs(AxisGraph& graph, double prune_factor) {
+  std::size_t pruned = 0;
+  while (true) {
+    std::vector<Chain> spurs;
+    for (std::size_t v = 0; v < graph.size(); ++v) {
+      if (!graph.alive(v) || graph.degree(v) != 1) continue;
+      std::size_t step = v;
+      graph.for_alive_neighbours(v, [&](std::size_t n) { step = n; });
+      Chain chain = walk(graph, v, step);
+      const std::size_t junction = chain.vertices.back();
+      if (graph.degree(junction) >= 3 && chain.length < prune_factor * graph.clearance(junction))
+        spurs.push_back(std::move(chain));
+    }
+    std::sort(spurs.begin(), spurs.end(), [](const Chain& a, const Chain& b) { return a.length < b.length; });
+    std::size_t removed_now = 0;
+    for (const Chain& spur : spurs) {
+      const std::size_t junction = spur.vertices.back();
+      const bool intact = std::all_of(spur.vertices.begin(), spur.vertices.end(),
+                                      [&](std::size_t v) { return graph.alive(v); });
+      if (!intact || graph.degree(junction) < 3 || graph.degree(spur.vertices.front()) != 1) continue;
+      for (std::size_t i = 0; i + 1 < spur.vertices.size(); ++i) graph.remove(spur.vertices[i]);
+      ++removed_now;
+    }
+    pruned += removed_now;
+    if (removed_now == 0) return pruned;
+  }
+}
+
+// Every chain between vertices of degree != 2, each once, plus the pure cycles.
+std::vector<Chain> all_chains(const AxisGraph& graph) {
+  std::vector<Chain> chains;
+  std::vector<std::uint8_t> used(graph.size(), 0);  // inner (degree-2) vertices already walked
+  std::set<std::pair<std::size_t, std::size_t>> direct;  // key-to-key single edges
+  for (std::size_t v = 0; v < graph.size(); ++v) {
+    if (!graph.alive(v) || graph.degree(v) == 2 || graph.degree(v) == 0) continue;
+    graph.for_alive_neighbours(v, [&](std::size_t n) {
+      if (graph.degree(n) == 2) {
+        if (used[n]) return;
+      } else if (!direct.insert(std::minmax(v, n)).second) {
+        return;
+      }
+      Chain chain = walk(graph, v, n);
+      for (std::size_t i = 1; i + 1 < chain.vertices.size(); ++i) used[chain.vertices[i]] = 1;
+      chains.push_back(std::move(chain));
+    });
+  }
+  for (std::size_t v = 0; v < graph.size(); ++v) {
+    if (!graph.alive(v) || graph.degree(v) != 2 || used[v]) continue;
+    used[v] = 1;
+    Chain chain = walk(graph, v, graph.next_along(v, v));
+    for (std::size_t u : chain.vertices) used[u] = 1;
+    chains.push_back(std::move(chain));
+  }
+  return chains;
+}
+
+// Indices of points kept by Douglas-Peucker (first and last always kept).
+std::vector<std::size_t> douglas_peucker(const std::vector<Vec2>& points, double tolerance) {
+  std::vector<std::uint8_t> keep(points.size(), 0);
+  keep.front() = keep.back() = 1;
+  std::vector<std::pair<std::size_t, std::size_t>> stack{{0, points.size() - 1}};
+  while (!stack.empty()) {
+    const auto [first, last] = stack.back();
+    stack.pop_back();
+    if (last <= first + 1) continue;
+    const Vec2 a = points[first], b = points[last];
+    const Vec2 ab = b - a;
+    const double length = ab.norm();
+    double worst = -1.0;
+    std::size_t worst_index = first;
+    for (std::size_t i = first + 1; i < last; ++i) {
+      const Vec2 ap = points[i] - a;
+      const double d = length > 1e-12 ? std::abs(ab.x() * ap.y() - ab.y() * ap.x()) / length : ap.norm();
+      if (d > worst) worst = d, worst_index = i;
+    }
+    if (worst > tolerance) {
+      keep[worst_index] = 1;
+      stack.push_back({first, worst_index});
+      stack.push_back({worst_index, last});
+    }
+  }
+  std::vector<std::size_t> kept;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (keep[i]) kept.push_back(i);
+  return kept;
+}
+
+// Length-weighted median of the clearance along points[first..last] (edge midpoints).
+double median_clearance(const std::vector<Vec2>& points, const std::vector<double>& clearance, std::size_t first,
+                        std::size_t last) {
+  std::vector<std::pair<double, double>> weighted;  // clearance, length
+  double total = 0.0;
+  for (std::size_t i = first; i < last; ++i) {
+    const double length = (points[i + 1] - points[i]).norm();
+    weighted.emplace_back(0.5 * (clearance[i] + clearance[i + 1]), length);
+    total += length;
+  }
+  std::sort(weighted.begin(), weighted.end());
+  double sum = 0.0;
+  for (const auto& [value, length] : weighted) {
+    sum += length;
+    if (sum >= 0.5 * total) return value;
+  }
+  return weighted.empty() ? clearance[first] : weighted.back().first;
+}
+
+}  // namespace
+
+std::vector<SourceLine> corridor_lines(const MedialAxis& axis, const OccupancyOptions& options, CorridorStats& stats) {
+  AxisGraph graph(axis);
+  stats.spurs_pruned = prune_spurs(graph, options.prune_factor);
+  const std::vector<Chain> chains = all_chains(graph);
+
+  // Junction clusters: junctions joined by a chain shorter than the merge factor x their
+  // larger clearance are one junction at the centroid of the cluster.
+  model::DisjointSets clusters(graph.size());
+  std::vector<std::uint8_t> internal(chains.size(), 0);
+  for (std::size_t k = 0; k < chains.size(); ++k) {
+    const std::size_t a = chains[k].vertices.front(), b = chains[k].vertices.back();
+    if (a == b || graph.degree(a) < 3 || graph.degree(b) < 3) continue;
+    if (chains[k].length < options.junction_merge_factor * std::max(graph.clearance(a), graph.clearance(b))) {
+      internal[k] = 1;
+      stats.junctions_merged += clusters.unite(a, b);
+    }
+  }
+  std::vector<Vec2> centroid_sum(graph.size(), Vec2::Zero());
+  std::vector<std::size_t> members(graph.size(), 0);
+  for (std::size_t v = 0; v < graph.size(); ++v)
+    if (graph.alive(v) && graph.degree(v) >= 3) {
+      centroid_sum[clusters.find(v)] += graph.position(v);
+      ++members[clusters.find(v)];
+    }
+  auto end_position = [&](std::size_t v) {
+    const std::size_t root = clusters.find(v);
+    return members[root] > 0 && graph.degree(v) >= 3 ? Vec2(centroid_sum[root] / double(members[root]))
+                                                      : graph.position(v);
+  };
+
+  std::vector<SourceLine> lines;
+  for (std::size_t k = 0; k < chains.size(); ++k) {
+    const Chain& chain = chains[k];
+    if (internal[k]) // inside a junction cluster
+      continue;
+    std::vector<Vec2> points;
+    std::vector<double> clearance;
+    for (std::size_t v : chain.vertices) {
+      points.push_back(graph.position(v));
+      clearance.push_back(graph.clearance(v));
+    }
+    points.front() = end_position(chain.vertices.front());
+    points.back() = end_position(chain.vertices.back());
+    // A loop (first == last) is split at its farthest point so that DP sees two open halves.
+    std::vector<std::size_t> kept;
+    if ((points.front() - points.back()).norm() < 1e-9 && points.size() > 2) {
+      std::size_t far = 1;
+      for (std::size_t i = 1; i + 1 < points.size(); ++i)
+        if ((points[i] - points.front()).norm() > (points[far] - points.front()).norm()) far = i;
+      const std::vector<Vec2> first_half(points.begin(), points.begin() + far + 1), second_half(points.begin() + far, points.end());
+      kept = douglas_peucker(first_half, options.straighten_tolerance_m);
+      for (std::size_t i : douglas_peucker(second_half, options.straighten_tolerance_m))
+        if (i > 0) kept.push_back(i + far);
+    } else {
+      kept = douglas_peucker(points, options.straighten_tolerance_m);
+    }
+    for (std::size_t p = 0; p + 1 < kept.size(); ++p) {
+      const Vec2 a = points[kept[p]], b = points[kept[p + 1]];
+      if ((a - b).norm() < 1e-6) continue;
+      SourceLine line;
+      line.points = {a, b};
+      line.id = "skeleton:chain" + std::to_string(k) + "/" + std::to_string(p);
+      line.width = 2.0 * median_clearance(points, clearance, kept[p], kept[p + 1]);
+      lines.push_back(std::move(line));
+    }
+  }
+  return lines;
+}
+
+}  // namespace routegraph::importers::occupancy_detail

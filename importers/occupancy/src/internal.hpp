@@ -1,0 +1,67 @@
+#pragma once
+// Stages of the occupancy importer, shared between its translation units (not installed).
+// Grid metres: x = column * resolution, y = row * resolution from the lower-left corner of
+// cell (0, 0); OccupancyMap::to_map turns them into map-frame metres.
+#include <cstdint>
+#include <vector>
+
+#include "routegraph/geometry/skeleton.hpp"
+#include "routegraph/importers/occupancy.hpp"
+
+namespace routegraph::importers::occupancy_detail {
+
+/// A binary free-space grid with the map's size and resolution; outside the grid is wall.
+struct FreeGrid {
+  int width = 0, height = 0;
+  double resolution_m = 0.0;
+  std::vector<std::uint8_t> free;  ///< 1 free, 0 wall; index row * width + column
+
+  bool is_free(int column, int row) const {
+    return column >= 0 && row >= 0 && column < width && row < height &&
+           free[static_cast<std::size_t>(row) * width + column] != 0;
+  }
+  /// Free cell under a point in grid metres (false outside the grid).
+  bool is_free_at(const model::Vec2& grid_m) const;
+};
+
+/// Free cells of the map (unknown and occupied are wall).
+FreeGrid free_grid(const OccupancyMap& map);
+
+/// Fills obstacle islands (8-connected wall components not touching the border) smaller than
+/// min_obstacle_cells, then drops 4-connected free components smaller than min_free_cells.
+/// Returns {islands filled, free components dropped}.
+std::pair<std::size_t, std::size_t> remove_speckle(FreeGrid& grid, std::size_t min_free_cells,
+                                                   std::size_t min_obstacle_cells);
+
+/// Clearance of every cell centre: Euclidean distance to the nearest wall cell's boundary
+/// (distance between centres minus half a cell), metres; 0 on wall cells. Index like FreeGrid.
+std::vector<float> clearance_field(const FreeGrid& grid);
+
+/// Makes wall every free cell whose clearance is below radius_m; returns how many.
+std::size_t erode(FreeGrid& grid, const std::vector<float>& clearance, double radius_m);
+
+/// One traced outline: free space on its left; counter-clockwise = outer boundary of a free
+/// component, clockwise = a hole. component: the 4-connected free component it bounds.
+struct TracedRing {
+  geometry::Ring points;  ///< grid metres, collinear runs merged
+  bool outer = false;
+  int component = 0;
+};
+
+/// Marching squares over the cell centres (saddles keep free cells apart, so free space is
+/// 4-connected and rings never touch).
+std::vector<TracedRing> trace_rings(const FreeGrid& grid);
+
+/// Medial-axis graph -> straight corridor lines (grid metres) with width = 2 x clearance:
+/// spur pruning, junction-cluster merging, Douglas-Peucker straightening.
+struct CorridorStats {
+  std::size_t spurs_pruned = 0, junctions_merged = 0;
+};
+std::vector<SourceLine> corridor_lines(const geometry::MedialAxis& axis, const OccupancyOptions& options,
+                                       CorridorStats& stats);
+
+/// The quality report of a graph (map frame) against the cleaned grid and its clearance.
+QualityReport assess_quality(const model::Graph& graph, const OccupancyMap& map, const FreeGrid& cleaned,
+                             const std::vector<float>& clearance, const OccupancyOptions& options);
+
+}  // namespace routegraph::importers::occupancy_detail

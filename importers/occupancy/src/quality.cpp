@@ -1,0 +1,140 @@
+// The import's quality report: corridors in free space, widths against the clearance field,
+// connectivity and coverage of the corridor-like free space.
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "internal.hpp"
+#include "routegraph/model/disjoint_sets.hpp"
+
+namespace routegraph::importers::occupancy_detail {
+namespace {
+
+using model::Vec2;
+
+Vec2 to_grid(const OccupancyMap& map, const Vec2& p) {
+  const double c = std::cos(map.origin_yaw_rad), s = std::sin(map.origin_yaw_rad);
+  const Vec2 d = p - map.origin;
+  return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
+}
+
+// Points every `step` metres along the polyline, both ends included.
+std::vector<Vec2> samples_along(const std::vector<Vec2>& polyline, double step) {
+  std::vector<Vec2> samples;
+  if (polyline.empty()) return samples;
+  samples.push_back(polyline.front());
+  for (std::size_t i = 0; i + 1 < polyline.size(); ++i) {
+    const Vec2 a = polyline[i], b = polyline[i + 1];
+    const double length = (b - a).norm();
+    const int n = std::max(1, static_cast<int>(std::ceil(length / step)));
+    for (int k = 1; k <= n; ++k) samples.push_back(a + (b - a) * (double(k) / n));
+  }
+  return samples;
+}
+
+// Ridge cells of the clearance field within the clearance range: a cell is a ridge if its
+// clearance is not below either neighbour along some axis or diagonal.
+std::vector<std::size_t> ridge_cells(const FreeGrid& grid, const std::vector<float>& clearance, double low, double high) {
+  std::vector<std::size_t> ridge;
+  auto at = [&](int c, int r) -> float {
+    return grid.is_free(c, r) ? clearance[static_cast<std::size_t>(r) * grid.width + c] : 0.0f;
+  };
+  constexpr int directions[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+  for (int r = 0; r < grid.height; ++r)
+    for (int c = 0; c < grid.width; ++c) {
+      const float d = at(c, r);
+      if (!grid.is_free(c, r) || d < low || d > high) continue;
+      for (const auto& dir : directions)
+        if (d >= at(c + dir[0], r + dir[1]) && d >= at(c - dir[0], r - dir[1])) {
+          ridge.push_back(static_cast<std::size_t>(r) * grid.width + c);
+          break;
+        }
+    }
+  return ridge;
+}
+
+// Marks every cell whose centre lies within radius of a segment of the polylines.
+std::vector<std::uint8_t> near_corridors(const FreeGrid& grid, const std::vector<std::vector<Vec2>>& polylines,
+                                         double radius) {
+  std::vector<std::uint8_t> near(grid.free.size(), 0);
+  const double res = grid.resolution_m;
+  for (const auto& polyline : polylines)
+    for (std::size_t i = 0; i + 1 < polyline.size(); ++i) {
+      const Vec2 a = polyline[i], b = polyline[i + 1];
+      const Vec2 ab = b - a;
+      const double length2 = ab.squaredNorm();
+      const int c0 = std::max(0, int(std::floor((std::min(a.x(), b.x()) - radius) / res)));
+      const int c1 = std::min(grid.width - 1, int(std::floor((std::max(a.x(), b.x()) + radius) / res)));
+      const int r0 = std::max(0, int(std::floor((std::min(a.y(), b.y()) - radius) / res)));
+      const int r1 = std::min(grid.height - 1, int(std::floor((std::max(a.y(), b.y()) + radius) / res)));
+      for (int r = r0; r <= r1; ++r)
+        for (int c = c0; c <= c1; ++c) {
+          const Vec2 p((c + 0.5) * res, (r + 0.5) * res);
+          const double t = length2 > 0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+          if ((p - (a + t * ab)).squaredNorm() <= radius * radius) near[static_cast<std::size_t>(r) * grid.width + c] = 1;
+        }
+    }
+  return near;
+}
+
+}  // namespace
+
+QualityReport assess_quality(const model::Graph& graph, const OccupancyMap& map, const FreeGrid& cleaned,
+                             const std::vector<float>& clearance, const OccupancyOptions& options) {
+  QualityReport report;
+  const double res = cleaned.resolution_m;
+  double total_length = 0.0, free_length = 0.0, consistent_length = 0.0;
+  report.worst_free_share = 1.0;
+  std::vector<std::vector<Vec2>> grid_polylines;
+  for (const model::Corridor& corridor : graph.corridors) {
+    std::vector<Vec2> polyline = model::corridor_polyline(graph, corridor);
+    for (Vec2& p : polyline) p = to_grid(map, p);
+    const double length = model::polyline_length(polyline);
+    const std::vector<Vec2> samples = samples_along(polyline, options.quality_sample_step_m);
+    std::size_t free_samples = 0;
+    std::vector<float> sampled;
+    for (const Vec2& p : samples) {
+      const bool free = cleaned.is_free_at(p);
+      free_samples += free;
+      sampled.push_back(free ? clearance[static_cast<std::size_t>(std::floor(p.y() / res)) * cleaned.width +
+                                         static_cast<std::size_t>(std::floor(p.x() / res))]
+                             : 0.0f);
+    }
+    const double share = samples.empty() ? 0.0 : double(free_samples) / samples.size();
+    if (share < report.worst_free_share) {
+      report.worst_free_share = share;
+      report.worst_free_corridor = corridor.id;
+    }
+    std::nth_element(sampled.begin(), sampled.begin() + sampled.size() / 2, sampled.end());
+    const double median = sampled.empty() ? 0.0 : sampled[sampled.size() / 2];
+    if (corridor.width && std::abs(*corridor.width - 2.0 * median) <= std::max(0.25 * *corridor.width, 4.0 * res))
+      consistent_length += length;
+    total_length += length;
+    free_length += share * length;
+    grid_polylines.push_back(std::move(polyline));
+  }
+  report.free_share = total_length > 0 ? free_length / total_length : 0.0;
+  report.width_consistent_share = total_length > 0 ? consistent_length / total_length : 0.0;
+  if (graph.corridors.empty()) report.worst_free_share = 0.0;
+
+  std::unordered_map<std::string, std::size_t> node_index;
+  for (std::size_t i = 0; i < graph.nodes.size(); ++i) node_index.emplace(graph.nodes[i].id, i);
+  model::DisjointSets components(graph.nodes.size());
+  for (const model::Corridor& corridor : graph.corridors) {
+    const auto from = node_index.find(corridor.from), to = node_index.find(corridor.to);
+    if (from != node_index.end() && to != node_index.end()) components.unite(from->second, to->second);
+  }
+  for (std::size_t i = 0; i < graph.nodes.size(); ++i) report.components += components.find(i) == i;
+  report.connected = report.components == 1;
+
+  const auto ridge = ridge_cells(cleaned, clearance, options.min_width_m / 2.0, options.corridor_max_width_m / 2.0);
+  const auto near = near_corridors(cleaned, grid_polylines, options.coverage_radius_m);
+  std::size_t covered = 0;
+  for (std::size_t cell : ridge) covered += near[cell];
+  report.corridor_like_cells = ridge.size();
+  report.coverage = ridge.empty() ? 0.0 : double(covered) / ridge.size();
+  report.passed = report.worst_free_share >= 0.99 && report.connected;
+  return report;
+}
+
+}  // namespace routegraph::importers::occupancy_detail

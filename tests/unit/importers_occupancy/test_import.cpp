@@ -1,0 +1,167 @@
+// Occupancy maps -> route graphs: synthetic maps with known answers and the two real maps.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include "map_writer.hpp"
+#include "routegraph/error.hpp"
+#include "routegraph/importers/occupancy.hpp"
+#include "routegraph/validation/validate.hpp"
+
+namespace routegraph::importers {
+namespace {
+
+using test::MapWriter;
+
+std::map<std::string, int> degrees(const model::Graph& graph) {
+  std::map<std::string, int> degree;
+  for (const auto& node : graph.nodes) degree[node.id] = 0;
+  for (const auto& corridor : graph.corridors) ++degree[corridor.from], ++degree[corridor.to];
+  return degree;
+}
+
+const model::Node* node_of_degree(const model::Graph& graph, int wanted) {
+  const auto degree = degrees(graph);
+  for (const auto& node : graph.nodes)
+    if (degree.at(node.id) == wanted) return &node;
+  return nullptr;
+}
+
+void expect_quality(const OccupancyImport& result) {
+  EXPECT_GE(result.quality.worst_free_share, 0.99) << result.quality.worst_free_corridor;
+  EXPECT_TRUE(result.quality.connected);
+  EXPECT_GE(result.quality.width_consistent_share, 0.99);
+  EXPECT_TRUE(result.quality.passed);
+}
+
+TEST(OccupancyImport, PlusCrossingIsOneFourWayNode) {
+  // Two 2 m wide corridors crossing at (15, 15).
+  const auto yaml = MapWriter(30, 30).carve(2, 14, 28, 16).carve(14, 2, 16, 28).write("plus");
+  std::vector<std::string> stages;
+  const OccupancyImport result = import_occupancy(yaml, {}, [&](std::string_view stage, double) { stages.emplace_back(stage); });
+  ASSERT_EQ(result.graph.nodes.size(), 5u);
+  ASSERT_EQ(result.graph.corridors.size(), 4u);
+  const model::Node* centre = node_of_degree(result.graph, 4);
+  ASSERT_NE(centre, nullptr);
+  EXPECT_NEAR(centre->position.x(), 15.0, 0.3);
+  EXPECT_NEAR(centre->position.y(), 15.0, 0.3);
+  for (const auto& corridor : result.graph.corridors) {
+    ASSERT_TRUE(corridor.width);
+    EXPECT_NEAR(*corridor.width, 2.0, 0.25) << corridor.id;
+    EXPECT_GT(model::corridor_length(result.graph, corridor), 10.0) << corridor.id;
+  }
+  expect_quality(result);
+  EXPECT_GT(result.quality.coverage, 0.95);
+  EXPECT_EQ(result.free_space.size(), 1u);
+  EXPECT_EQ(stages.front(), "read");
+  EXPECT_EQ(stages.back(), "done");
+  EXPECT_FALSE(validation::validate(result.graph).has_errors());
+}
+
+TEST(OccupancyImport, LCornerIsOneCornerNode) {
+  const auto yaml = MapWriter(22, 22).carve(2, 2, 20, 4).carve(18, 2, 20, 20).write("corner");
+  const OccupancyImport result = import_occupancy(yaml);
+  ASSERT_EQ(result.graph.nodes.size(), 3u);
+  ASSERT_EQ(result.graph.corridors.size(), 2u);
+  const model::Node* corner = node_of_degree(result.graph, 2);
+  ASSERT_NE(corner, nullptr);
+  EXPECT_NEAR(corner->position.x(), 19.0, 0.5);
+  EXPECT_NEAR(corner->position.y(), 3.0, 0.5);
+  expect_quality(result);
+}
+
+TEST(OccupancyImport, RingAroundABlockIsALoop) {
+  // A 3 m wide ring corridor around a 14 m block; the outline has one hole.
+  const auto yaml = MapWriter(24, 24).carve(2, 2, 22, 22).carve(5, 5, 19, 19, 0).write("ring");
+  const OccupancyImport result = import_occupancy(yaml);
+  ASSERT_EQ(result.free_space.size(), 1u);
+  EXPECT_EQ(result.free_space[0].holes.size(), 1u);
+  EXPECT_GE(result.graph.nodes.size(), 4u);
+  EXPECT_EQ(result.graph.corridors.size(), result.graph.nodes.size());  // one cycle
+  for (const auto& [id, degree] : degrees(result.graph)) EXPECT_EQ(degree, 2) << id;
+  for (const auto& corridor : result.graph.corridors) EXPECT_NEAR(*corridor.width, 3.0, 0.3) << corridor.id;
+  expect_quality(result);
+}
+
+TEST(OccupancyImport, SmallNicheIsPruned) {
+  // A 2 m corridor with a 1 m wide, 0.6 m deep niche in its upper wall.
+  const auto yaml = MapWriter(30, 20).carve(2, 9, 28, 11).carve(14, 10, 15, 11.6).write("niche");
+  const OccupancyImport result = import_occupancy(yaml);
+  EXPECT_EQ(result.graph.nodes.size(), 2u);
+  EXPECT_EQ(result.graph.corridors.size(), 1u);
+  EXPECT_GT(result.stats.spurs_pruned, 0u);
+  expect_quality(result);
+  // Without pruning the niche is a branch.
+  OccupancyOptions unpruned;
+  unpruned.prune_factor = 0.0;
+  EXPECT_GT(import_occupancy(yaml, unpruned).graph.nodes.size(), 2u);
+}
+
+TEST(OccupancyImport, RobotRadiusNarrowsWidthsAndSpeckleIsIgnored) {
+  // A 2 m corridor with a free speckle beside it and a tiny obstacle inside it.
+  MapWriter writer(30, 10);
+  writer.carve(2, 4, 28, 6).carve(10, 1, 10.3, 1.3).carve(20, 5, 20.1, 5.1, 0);
+  const auto yaml = writer.write("speckle");
+  const OccupancyImport plain = import_occupancy(yaml);
+  EXPECT_EQ(plain.stats.speckle_free_components, 1u);
+  EXPECT_EQ(plain.stats.obstacle_islands_filled, 1u);
+  ASSERT_EQ(plain.graph.corridors.size(), 1u);
+  OccupancyOptions options;
+  options.robot_radius_m = 0.4;
+  const OccupancyImport eroded = import_occupancy(yaml, options);
+  ASSERT_EQ(eroded.graph.corridors.size(), 1u);
+  EXPECT_NEAR(*eroded.graph.corridors[0].width, *plain.graph.corridors[0].width - 0.8, 0.15);
+  EXPECT_GT(eroded.stats.eroded_cells, 0u);
+}
+
+TEST(OccupancyImport, TooNarrowAndBadOptions) {
+  const auto yaml = MapWriter(10, 10).carve(2, 4.8, 8, 5.2).write("narrow");  // 0.4 m gap
+  EXPECT_THROW(import_occupancy(yaml), InputError);
+  OccupancyOptions bad;
+  bad.prune_factor = -1;
+  EXPECT_THROW(import_occupancy(yaml, bad), ContractError);
+  bad = {};
+  bad.quality_sample_step_m = 0;
+  EXPECT_THROW(import_occupancy(yaml, bad), ContractError);
+}
+
+// Real maps: the figures are printed for the import report and asserted loosely.
+struct RealMap {
+  const char* file;
+  std::size_t min_nodes, max_nodes;
+  double min_coverage;
+};
+
+void import_real(const RealMap& expected) {
+  const std::filesystem::path yaml = std::filesystem::path(ROUTEGRAPH_SHARED_DATA) / "maps" / expected.file;
+  if (!std::filesystem::exists(yaml)) GTEST_SKIP() << yaml << " is absent";
+  const OccupancyImport result = import_occupancy(yaml.string());
+  const auto& s = result.stats;
+  const auto& q = result.quality;
+  double length = 0.0;
+  for (const auto& corridor : result.graph.corridors) length += model::corridor_length(result.graph, corridor);
+  std::cout << expected.file << ": cells free " << s.free_cells << " occupied " << s.occupied_cells << " unknown "
+            << s.unknown_cells << "; speckle " << s.speckle_free_components << " islands " << s.obstacle_islands_filled
+            << "; rings " << s.rings << " vertices " << s.ring_vertices_traced << " -> " << s.ring_vertices_simplified
+            << "; skeleton " << s.skeleton_vertices << " v " << s.skeleton_edges << " e; spurs " << s.spurs_pruned
+            << " merged " << s.junctions_merged << " lines " << s.corridor_lines << "\n  graph " << result.graph.nodes.size()
+            << " nodes " << result.graph.corridors.size() << " corridors " << length << " m; free " << q.free_share
+            << " worst " << q.worst_free_share << " (" << q.worst_free_corridor << ") widths " << q.width_consistent_share
+            << " components " << q.components << " coverage " << q.coverage << " of " << q.corridor_like_cells << "\n";
+  EXPECT_GE(result.graph.nodes.size(), expected.min_nodes);
+  EXPECT_LE(result.graph.nodes.size(), expected.max_nodes);
+  EXPECT_GE(q.worst_free_share, 0.99) << q.worst_free_corridor;
+  EXPECT_TRUE(q.connected);
+  EXPECT_GE(q.width_consistent_share, 0.9);
+  EXPECT_GE(q.coverage, expected.min_coverage);
+  EXPECT_FALSE(validation::validate(result.graph).has_errors());
+}
+
+TEST(OccupancyImport, GatesDellComplexFloor2) { import_real({"gdc-2.yaml", 20, 2000, 0.0}); }
+TEST(OccupancyImport, IntelResearchLab) { import_real({"intel.yaml", 20, 2000, 0.0}); }
+
+}  // namespace
+}  // namespace routegraph::importers
