@@ -2,6 +2,5 @@
 # Not the graph GeoJSON of core/io: see README.md.
 rg_add_module(importers_geojson
   SOURCES src/geojson_lines.cpp
-  PUBLIC_DEPS routegraph::model
+  PUBLIC_DEPS routegraph::importers_polylines routegraph::model
   PRIVATE_DEPS routegraph::importers_osm routegraph::geo nlohmann_json::nlohmann_json)
-rg_link_polylines(importers_geojson)

@@ -139,8 +139,10 @@ bool XmlChildStream::next(XmlChild& child) {
         fail(line_, "malformed tag <" + std::string(text.substr(open + 1, name_end - open - 1)) +
                         ": '<' before its closing '>'");
       if (start_end == std::string_view::npos) {
+        // fill() may move the buffer that `text` views: copy the name first.
+        const std::string opened(text.substr(open + 1, name_end - open - 1));
         if (fill()) continue;
-        fail_truncated(line_, "the element <" + std::string(text.substr(open + 1, name_end - open - 1)) + ">");
+        fail_truncated(line_, "the element <" + opened + ">");
       }
       const std::string_view name = text.substr(open + 1, name_end - open - 1);
       const bool self_closing = text[start_end - 1] == '/';
@@ -172,8 +174,10 @@ bool XmlChildStream::next(XmlChild& child) {
           if (after >= text.size()) break;  // may continue in the next chunk
           from = at + 1;                    // a longer name such as </ways
         }
-        if (!end && !fill())
-          fail_truncated(line_, "the element <" + std::string(name) + "> opened here");
+        if (!end) {
+          const std::string opened(name);  // fill() may move the buffer that `name` views
+          if (!fill()) fail_truncated(line_, "the element <" + opened + "> opened here");
+        }
       }
       if (end) {
         child.name = text.substr(open + 1, name_end - open - 1);

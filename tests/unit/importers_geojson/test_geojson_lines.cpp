@@ -177,7 +177,6 @@ TEST(GeojsonLines, ReadsFiles) {
   EXPECT_THROW(read_geojson_lines(path), InputError);
 }
 
-#if ROUTEGRAPH_HAVE_BUILD_GRAPH
 TEST(GeojsonLines, CrossBuildsAValidGraph) {
   // Two streets crossing in the middle: build_graph makes the crossing a junction.
   const auto result = parse(collection(line_feature(R"({"id": "ns", "width": 3})", "[[0, -0.001], [0, 0.001]]") + "," +
@@ -189,7 +188,6 @@ TEST(GeojsonLines, CrossBuildsAValidGraph) {
   EXPECT_EQ(report.crossings, 1u);
   EXPECT_FALSE(validation::has_errors(validation::validate(graph).issues));
 }
-#endif
 
 }  // namespace
 }  // namespace routegraph::importers

@@ -75,7 +75,6 @@ TEST(OsmSharedData, CampusLines) {
   EXPECT_LT(walkways.lines.size(), 60u);
 }
 
-#if ROUTEGRAPH_HAVE_BUILD_GRAPH
 TEST(OsmSharedData, CampusBuildsAValidGraph) {
   const auto path = shared_osm("pickle-research-campus.osm");
   REQUIRE_SHARED(path);
@@ -112,9 +111,6 @@ TEST(OsmSharedData, CampusBuildsAValidGraph) {
   EXPECT_GT(road_length, 0.95 * total_length(all.lines));
   EXPECT_FALSE(validation::has_errors(validation::validate(road_graph).issues));
 }
-#else
-TEST(OsmSharedData, CampusBuildsAValidGraph) { GTEST_SKIP() << "importers/polylines (build_graph) not built yet"; }
-#endif
 
 }  // namespace
 }  // namespace routegraph::importers
