@@ -12,7 +12,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <numeric>
+#include <tuple>
 #include <optional>
 #include <unordered_map>
 #include <utility>
@@ -65,6 +68,49 @@ bool touches_boundary(const Voronoi::Site_2& a, const Voronoi::Site_2& b) {
   return false;
 }
 
+// A deterministic jitter in [-1, 1) (splitmix64 of the index).
+double jitter(std::uint64_t index) {
+  std::uint64_t z = index + 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) / static_cast<double>(1ull << 52) - 1.0;
+}
+
+struct PointHash {
+  std::size_t operator()(const SimplifyKernel::Point_2& p) const {
+    return std::hash<double>()(p.x()) * 31 + std::hash<double>()(p.y());
+  }
+};
+
+// The diagram's face order depends on memory addresses; sort vertices (by position, then
+// clearance) and edges so that the result depends on the input only.
+MedialAxis canonical(MedialAxis axis) {
+  std::vector<std::size_t> order(axis.vertices.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const auto& p = axis.vertices[a];
+    const auto& q = axis.vertices[b];
+    return std::tie(p.x(), p.y(), axis.clearance[a]) < std::tie(q.x(), q.y(), axis.clearance[b]);
+  });
+  MedialAxis sorted;
+  std::vector<std::size_t> new_index(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const model::Vec2& p = axis.vertices[order[i]];
+    if (sorted.vertices.empty() || sorted.vertices.back() != p) {  // coincident vertices are one
+      sorted.vertices.push_back(p);
+      sorted.clearance.push_back(axis.clearance[order[i]]);
+    }
+    new_index[order[i]] = sorted.vertices.size() - 1;
+  }
+  for (const auto& [u, v] : axis.edges)
+    if (new_index[u] != new_index[v])
+      sorted.edges.push_back({std::min(new_index[u], new_index[v]), std::max(new_index[u], new_index[v])});
+  std::sort(sorted.edges.begin(), sorted.edges.end());
+  sorted.edges.erase(std::unique(sorted.edges.begin(), sorted.edges.end()), sorted.edges.end());
+  return sorted;
+}
+
 }  // namespace
 
 std::vector<Ring> simplify_rings(const std::vector<Ring>& rings, double tolerance_m) {
@@ -72,13 +118,23 @@ std::vector<Ring> simplify_rings(const std::vector<Ring>& rings, double toleranc
   require_finite(rings, "simplify_rings");
   if (tolerance_m <= 0.0) return rings;
 
+  // Grid outlines give many equal costs; CGAL breaks such ties in an order that depends on
+  // memory addresses. A tiny deterministic jitter (1e-7 of the tolerance) makes the costs
+  // distinct so that the result depends on the input only; the original points are restored.
+  const double jitter_m = 1e-7 * tolerance_m;
+  std::unordered_map<SimplifyKernel::Point_2, model::Vec2, PointHash> original;
+  std::uint64_t counter = 0;
   SimplifyCt triangulation;
   std::vector<std::optional<SimplifyCt::Constraint_id>> ids(rings.size());
   for (std::size_t r = 0; r < rings.size(); ++r) {
     if (rings[r].size() < 3) continue;
     std::vector<SimplifyKernel::Point_2> points;
     points.reserve(rings[r].size());
-    for (const model::Vec2& p : rings[r]) points.emplace_back(p.x(), p.y());
+    for (const model::Vec2& p : rings[r]) {
+      points.emplace_back(p.x() + jitter_m * jitter(2 * counter), p.y() + jitter_m * jitter(2 * counter + 1));
+      original.emplace(points.back(), p);
+      ++counter;
+    }
     ids[r] = triangulation.insert_constraint(points.begin(), points.end(), /*close=*/true);
   }
   PS::simplify(triangulation, PS::Squared_distance_cost(), PS::Stop_above_cost_threshold(tolerance_m * tolerance_m));
@@ -92,7 +148,7 @@ std::vector<Ring> simplify_rings(const std::vector<Ring>& rings, double toleranc
     Ring ring;
     for (auto it = triangulation.points_in_constraint_begin(*ids[r]);
          it != triangulation.points_in_constraint_end(*ids[r]); ++it)
-      ring.emplace_back(it->x(), it->y());
+      ring.push_back(original.at(*it));
     if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
     simplified[r] = ring.size() >= 3 ? std::move(ring) : rings[r];
   }
@@ -153,7 +209,7 @@ MedialAxis medial_axis(const std::vector<Ring>& rings, const std::function<bool(
     if (u == dropped || v == dropped) continue;
     axis.edges.push_back({u, v});
   }
-  return axis;
+  return canonical(std::move(axis));
 }
 
 }  // namespace routegraph::geometry

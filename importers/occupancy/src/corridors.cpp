@@ -1,6 +1,7 @@
 // Medial axis -> straight corridor lines: spur pruning, junction clusters, Douglas-Peucker.
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <set>
 #include <utility>
@@ -81,11 +82,13 @@ Chain walk(const AxisGraph& graph, std::size_t start, std::size_t first_step) {
 }
 
 // Removes leaf branches shorter than prune_factor x the clearance of the junction they hang
-// from, shortest first, until none is left. Never removes a junction's last two branches.
+// from, round after round until none is left. At a junction with at least one other branch
+// all its spurs go (a room's corner branches all go, its centre becomes a dead end); a
+// junction made only of spurs keeps its two longest.
 std::size_t prune_spurs(AxisGraph& graph, double prune_factor) {
   std::size_t pruned = 0;
   while (true) {
-    std::vector<Chain> spurs;
+    std::map<std::size_t, std::vector<Chain>> spurs_at;  // junction -> its spurs
     for (std::size_t v = 0; v < graph.size(); ++v) {
       if (!graph.alive(v) || graph.degree(v) != 1) continue;
       std::size_t step = v;
@@ -93,17 +96,17 @@ std::size_t prune_spurs(AxisGraph& graph, double prune_factor) {
       Chain chain = walk(graph, v, step);
       const std::size_t junction = chain.vertices.back();
       if (graph.degree(junction) >= 3 && chain.length < prune_factor * graph.clearance(junction))
-        spurs.push_back(std::move(chain));
+        spurs_at[junction].push_back(std::move(chain));
     }
-    std::sort(spurs.begin(), spurs.end(), [](const Chain& a, const Chain& b) { return a.length < b.length; });
     std::size_t removed_now = 0;
-    for (const Chain& spur : spurs) {
-      const std::size_t junction = spur.vertices.back();
-      const bool intact = std::all_of(spur.vertices.begin(), spur.vertices.end(),
-                                      [&](std::size_t v) { return graph.alive(v); });
-      if (!intact || graph.degree(junction) < 3 || graph.degree(spur.vertices.front()) != 1) continue;
-      for (std::size_t i = 0; i + 1 < spur.vertices.size(); ++i) graph.remove(spur.vertices[i]);
-      ++removed_now;
+    for (auto& [junction, spurs] : spurs_at) {
+      std::sort(spurs.begin(), spurs.end(), [](const Chain& a, const Chain& b) { return a.length < b.length; });
+      const std::size_t others = graph.degree(junction) - spurs.size();
+      const std::size_t removable = others >= 1 ? spurs.size() : spurs.size() - 2;
+      for (std::size_t k = 0; k < removable; ++k) {
+        for (std::size_t i = 0; i + 1 < spurs[k].vertices.size(); ++i) graph.remove(spurs[k].vertices[i]);
+        ++removed_now;
+      }
     }
     pruned += removed_now;
     if (removed_now == 0) return pruned;
@@ -195,29 +198,29 @@ std::vector<SourceLine> corridor_lines(const MedialAxis& axis, const OccupancyOp
   stats.spurs_pruned = prune_spurs(graph, options.prune_factor);
   const std::vector<Chain> chains = all_chains(graph);
 
-  // Junction clusters: junctions joined by a chain shorter than the merge factor x their
-  // larger clearance are one junction at the centroid of the cluster.
+  // Junction clusters: junctions joined by a chain shorter than the merge factor x the
+  // smaller of their clearances are one junction.
   model::DisjointSets clusters(graph.size());
   std::vector<std::uint8_t> internal(chains.size(), 0);
   for (std::size_t k = 0; k < chains.size(); ++k) {
     const std::size_t a = chains[k].vertices.front(), b = chains[k].vertices.back();
     if (a == b || graph.degree(a) < 3 || graph.degree(b) < 3) continue;
-    if (chains[k].length < options.junction_merge_factor * std::max(graph.clearance(a), graph.clearance(b))) {
+    if (chains[k].length < options.junction_merge_factor * std::min(graph.clearance(a), graph.clearance(b))) {
       internal[k] = 1;
       stats.junctions_merged += clusters.unite(a, b);
     }
   }
-  std::vector<Vec2> centroid_sum(graph.size(), Vec2::Zero());
-  std::vector<std::size_t> members(graph.size(), 0);
+  // Each cluster is represented by its junction of largest clearance: a true medial-axis
+  // point whose clearance disc holds the cluster, so lines from it stay in free space.
+  std::vector<std::size_t> representative(graph.size(), graph.size());
   for (std::size_t v = 0; v < graph.size(); ++v)
     if (graph.alive(v) && graph.degree(v) >= 3) {
-      centroid_sum[clusters.find(v)] += graph.position(v);
-      ++members[clusters.find(v)];
+      std::size_t& best = representative[clusters.find(v)];
+      if (best == graph.size() || graph.clearance(v) > graph.clearance(best)) best = v;
     }
-  auto end_position = [&](std::size_t v) {
-    const std::size_t root = clusters.find(v);
-    return members[root] > 0 && graph.degree(v) >= 3 ? Vec2(centroid_sum[root] / double(members[root]))
-                                                      : graph.position(v);
+  auto end_vertex = [&](std::size_t v) {
+    const std::size_t best = graph.degree(v) >= 3 ? representative[clusters.find(v)] : graph.size();
+    return best == graph.size() ? v : best;
   };
 
   std::vector<SourceLine> lines;
@@ -227,12 +230,12 @@ std::vector<SourceLine> corridor_lines(const MedialAxis& axis, const OccupancyOp
       continue;
     std::vector<Vec2> points;
     std::vector<double> clearance;
-    for (std::size_t v : chain.vertices) {
+    for (std::size_t i = 0; i < chain.vertices.size(); ++i) {
+      const bool end = i == 0 || i + 1 == chain.vertices.size();
+      const std::size_t v = end ? end_vertex(chain.vertices[i]) : chain.vertices[i];
       points.push_back(graph.position(v));
       clearance.push_back(graph.clearance(v));
     }
-    points.front() = end_position(chain.vertices.front());
-    points.back() = end_position(chain.vertices.back());
     // A loop (first == last) is split at its farthest point so that DP sees two open halves.
     std::vector<std::size_t> kept;
     if ((points.front() - points.back()).norm() < 1e-9 && points.size() > 2) {
