@@ -141,8 +141,10 @@ std::vector<Chain> all_chains(const AxisGraph& graph) {
   return chains;
 }
 
-// Indices of points kept by Douglas-Peucker (first and last always kept).
-std::vector<std::size_t> douglas_peucker(const std::vector<Vec2>& points, double tolerance) {
+// Indices of points kept by Douglas-Peucker (first and last always kept). A span is also
+// split if its straight segment leaves free space (segment_free false).
+std::vector<std::size_t> douglas_peucker(const std::vector<Vec2>& points, double tolerance,
+                                         const SegmentTest& segment_free) {
   std::vector<std::uint8_t> keep(points.size(), 0);
   keep.front() = keep.back() = 1;
   std::vector<std::pair<std::size_t, std::size_t>> stack{{0, points.size() - 1}};
@@ -160,7 +162,7 @@ std::vector<std::size_t> douglas_peucker(const std::vector<Vec2>& points, double
       const double d = length > 1e-12 ? std::abs(ab.x() * ap.y() - ab.y() * ap.x()) / length : ap.norm();
       if (d > worst) worst = d, worst_index = i;
     }
-    if (worst > tolerance) {
+    if (worst > tolerance || !segment_free(a, b)) {
       keep[worst_index] = 1;
       stack.push_back({first, worst_index});
       stack.push_back({worst_index, last});
@@ -193,7 +195,8 @@ double median_clearance(const std::vector<Vec2>& points, const std::vector<doubl
 
 }  // namespace
 
-std::vector<SourceLine> corridor_lines(const MedialAxis& axis, const OccupancyOptions& options, CorridorStats& stats) {
+std::vector<SourceLine> corridor_lines(const MedialAxis& axis, const OccupancyOptions& options,
+                                       const SegmentTest& segment_free, CorridorStats& stats) {
   AxisGraph graph(axis);
   stats.spurs_pruned = prune_spurs(graph, options.prune_factor);
   const std::vector<Chain> chains = all_chains(graph);
@@ -243,11 +246,11 @@ std::vector<SourceLine> corridor_lines(const MedialAxis& axis, const OccupancyOp
       for (std::size_t i = 1; i + 1 < points.size(); ++i)
         if ((points[i] - points.front()).norm() > (points[far] - points.front()).norm()) far = i;
       const std::vector<Vec2> first_half(points.begin(), points.begin() + far + 1), second_half(points.begin() + far, points.end());
-      kept = douglas_peucker(first_half, options.straighten_tolerance_m);
-      for (std::size_t i : douglas_peucker(second_half, options.straighten_tolerance_m))
+      kept = douglas_peucker(first_half, options.straighten_tolerance_m, segment_free);
+      for (std::size_t i : douglas_peucker(second_half, options.straighten_tolerance_m, segment_free))
         if (i > 0) kept.push_back(i + far);
     } else {
-      kept = douglas_peucker(points, options.straighten_tolerance_m);
+      kept = douglas_peucker(points, options.straighten_tolerance_m, segment_free);
     }
     for (std::size_t p = 0; p + 1 < kept.size(); ++p) {
       const Vec2 a = points[kept[p]], b = points[kept[p + 1]];

@@ -3,6 +3,7 @@
 // Grid metres: x = column * resolution, y = row * resolution from the lower-left corner of
 // cell (0, 0); OccupancyMap::to_map turns them into map-frame metres.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "routegraph/geometry/skeleton.hpp"
@@ -52,13 +53,17 @@ struct TracedRing {
 /// 4-connected and rings never touch).
 std::vector<TracedRing> trace_rings(const FreeGrid& grid);
 
+/// Whether the straight segment between two points (grid metres) stays in free space.
+using SegmentTest = std::function<bool(const model::Vec2&, const model::Vec2&)>;
+
 /// Medial-axis graph -> straight corridor lines (grid metres) with width = 2 x clearance:
-/// spur pruning, junction-cluster merging, Douglas-Peucker straightening.
+/// spur pruning, junction-cluster merging, Douglas-Peucker straightening (a straight piece
+/// is split further where it would leave free space).
 struct CorridorStats {
   std::size_t spurs_pruned = 0, junctions_merged = 0;
 };
 std::vector<SourceLine> corridor_lines(const geometry::MedialAxis& axis, const OccupancyOptions& options,
-                                       CorridorStats& stats);
+                                       const SegmentTest& segment_free, CorridorStats& stats);
 
 /// The quality report of a graph (map frame) against the cleaned grid and its clearance.
 QualityReport assess_quality(const model::Graph& graph, const OccupancyMap& map, const FreeGrid& cleaned,

@@ -102,7 +102,13 @@ OccupancyImport import_occupancy(const OccupancyMap& map, const OccupancyOptions
 
   report("corridors", 0.6);
   CorridorStats corridor_stats;
-  result.corridor_lines = corridor_lines(axis, options, corridor_stats);
+  const auto segment_free = [&](const model::Vec2& a, const model::Vec2& b) {
+    const int steps = static_cast<int>(std::ceil((b - a).norm() / (0.5 * map.resolution_m)));
+    for (int k = 0; k <= steps; ++k)
+      if (!grid.is_free_at(a + (b - a) * (steps ? double(k) / steps : 0.0))) return false;
+    return true;
+  };
+  result.corridor_lines = corridor_lines(axis, options, segment_free, corridor_stats);
   stats.spurs_pruned = corridor_stats.spurs_pruned;
   stats.junctions_merged = corridor_stats.junctions_merged;
   stats.corridor_lines = result.corridor_lines.size();

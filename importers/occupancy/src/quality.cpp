@@ -32,6 +32,20 @@ std::vector<Vec2> samples_along(const std::vector<Vec2>& polyline, double step) 
   return samples;
 }
 
+// The largest clearance of the free cells within radius of p (grid metres): the clearance
+// of the skeleton a corridor line straightens, which may lie that far off the line.
+float largest_clearance_near(const FreeGrid& grid, const std::vector<float>& clearance, const Vec2& p, double radius) {
+  const double res = grid.resolution_m;
+  const int c0 = int(std::floor((p.x() - radius) / res)), c1 = int(std::floor((p.x() + radius) / res));
+  const int r0 = int(std::floor((p.y() - radius) / res)), r1 = int(std::floor((p.y() + radius) / res));
+  float best = 0.0f;
+  for (int r = r0; r <= r1; ++r)
+    for (int c = c0; c <= c1; ++c)
+      if (grid.is_free(c, r) && (Vec2((c + 0.5) * res, (r + 0.5) * res) - p).norm() <= radius + 0.5 * res)
+        best = std::max(best, clearance[static_cast<std::size_t>(r) * grid.width + c]);
+  return best;
+}
+
 // Ridge cells of the clearance field within the clearance range: a cell is a ridge if its
 // clearance is not below either neighbour along some axis or diagonal.
 std::vector<std::size_t> ridge_cells(const FreeGrid& grid, const std::vector<float>& clearance, double low, double high) {
@@ -96,9 +110,7 @@ QualityReport assess_quality(const model::Graph& graph, const OccupancyMap& map,
     for (const Vec2& p : samples) {
       const bool free = cleaned.is_free_at(p);
       free_samples += free;
-      sampled.push_back(free ? clearance[static_cast<std::size_t>(std::floor(p.y() / res)) * cleaned.width +
-                                         static_cast<std::size_t>(std::floor(p.x() / res))]
-                             : 0.0f);
+      sampled.push_back(free ? largest_clearance_near(cleaned, clearance, p, options.straighten_tolerance_m) : 0.0f);
     }
     const double share = samples.empty() ? 0.0 : double(free_samples) / samples.size();
     if (share < report.worst_free_share) {

@@ -80,9 +80,9 @@ struct OccupancyOptions {
   /// Free-space outlines are simplified to within this distance (CGAL
   /// Polyline_simplification_2); 0.1 m removes the cell staircase at 0.05 m cells.
   double simplify_tolerance_m = 0.1;
-  /// Junctions whose clearance discs overlap by this factor are one junction: two junctions
-  /// are merged if the chain between them is shorter than junction_merge_factor x the larger
-  /// of their clearances (a crossing of two corridors leaves a cluster of Voronoi vertices).
+  /// Two junctions are one if the chain between them is shorter than junction_merge_factor x
+  /// the smaller of their clearances (a crossing of two corridors leaves a cluster of Voronoi
+  /// vertices); a cluster is represented by its junction of largest clearance.
   double junction_merge_factor = 1.0;
   /// Douglas-Peucker tolerance for straightening medial-axis chains into straight corridors.
   double straighten_tolerance_m = 0.3;
@@ -116,7 +116,9 @@ struct QualityReport {
   double worst_free_share = 0.0;
   std::string worst_free_corridor;
   /// A corridor's width is consistent if |width - 2 x median clearance sampled along it| <=
-  /// max(25 % of the width, 4 cells). Length-weighted share of consistent corridors.
+  /// max(25 % of the width, 4 cells), where the clearance at a sample is the largest within
+  /// straighten_tolerance_m of it (the line may lie that far off the skeleton it straightens).
+  /// Length-weighted share of consistent corridors.
   double width_consistent_share = 0.0;
   /// Weakly connected components of the graph; connected = (components == 1).
   std::size_t components = 0;
