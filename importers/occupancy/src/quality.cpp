@@ -46,25 +46,38 @@ float largest_clearance_near(const FreeGrid& grid, const std::vector<float>& cle
   return best;
 }
 
-// Ridge cells of the clearance field within the clearance range: a cell is a ridge if its
-// clearance is not below either neighbour along some axis or diagonal.
-std::vector<std::size_t> ridge_cells(const FreeGrid& grid, const std::vector<float>& clearance, double low, double high) {
-  std::vector<std::size_t> ridge;
+// Centre cells of the passages: free cells with clearance in [low, high] that are ridges (along
+// some axis or diagonal, not below either neighbour and above one of them) and local maxima
+// of the clearance within half their clearance (at least 2 cells). The second test drops the
+// ridges that every wall bump and room corner makes, keeping the centre lines.
+std::vector<std::size_t> centre_cells(const FreeGrid& grid, const std::vector<float>& clearance, double low, double high) {
+  std::vector<std::size_t> centres;
   auto at = [&](int c, int r) -> float {
     return grid.is_free(c, r) ? clearance[static_cast<std::size_t>(r) * grid.width + c] : 0.0f;
   };
-  constexpr int directions[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+  auto is_ridge = [&](int c, int r, float d) {
+    constexpr int directions[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+    for (const auto& dir : directions) {
+      const float a = at(c + dir[0], r + dir[1]), b = at(c - dir[0], r - dir[1]);
+      if (d >= a && d >= b && (d > a || d > b)) return true;
+    }
+    return false;
+  };
+  auto is_local_maximum = [&](int c, int r, float d) {
+    const int radius = std::max(2, static_cast<int>(std::lround(0.5 * d / grid.resolution_m)));
+    const float limit = d + static_cast<float>(grid.resolution_m);  // one cell of noise
+    for (int dr = -radius; dr <= radius; ++dr)
+      for (int dc = -radius; dc <= radius; ++dc)
+        if (dr * dr + dc * dc <= radius * radius && at(c + dc, r + dr) > limit) return false;
+    return true;
+  };
   for (int r = 0; r < grid.height; ++r)
     for (int c = 0; c < grid.width; ++c) {
       const float d = at(c, r);
-      if (!grid.is_free(c, r) || d < low || d > high) continue;
-      for (const auto& dir : directions)
-        if (d >= at(c + dir[0], r + dir[1]) && d >= at(c - dir[0], r - dir[1])) {
-          ridge.push_back(static_cast<std::size_t>(r) * grid.width + c);
-          break;
-        }
+      if (grid.is_free(c, r) && d >= low && d <= high && is_ridge(c, r, d) && is_local_maximum(c, r, d))
+        centres.push_back(static_cast<std::size_t>(r) * grid.width + c);
     }
-  return ridge;
+  return centres;
 }
 
 // Marks every cell whose centre lies within radius of a segment of the polylines.
@@ -139,10 +152,19 @@ QualityReport assess_quality(const model::Graph& graph, const OccupancyMap& map,
   for (std::size_t i = 0; i < graph.nodes.size(); ++i) report.components += components.find(i) == i;
   report.connected = report.components == 1;
 
-  const auto ridge = ridge_cells(cleaned, clearance, options.min_width_m / 2.0, options.corridor_max_width_m / 2.0);
+  const auto ridge = centre_cells(cleaned, clearance, options.min_width_m / 2.0, options.corridor_max_width_m / 2.0);
   const auto near = near_corridors(cleaned, grid_polylines, options.coverage_radius_m);
   std::size_t covered = 0;
   for (std::size_t cell : ridge) covered += near[cell];
+  if (getenv("OCC_DEBUG")) {
+    FILE* f = fopen("/tmp/occ/ridge.ppm", "wb");
+    fprintf(f, "P6 %d %d 255\n", cleaned.width, cleaned.height);
+    std::vector<unsigned char> img(cleaned.free.size() * 3);
+    for (size_t i = 0; i < cleaned.free.size(); ++i) { unsigned char v = cleaned.free[i] ? 230 : 60; if (near[i] && cleaned.free[i]) v = 200; img[3*i]=img[3*i+1]=img[3*i+2]=v; }
+    for (size_t cell : ridge) { img[3*cell] = near[cell] ? 0 : 255; img[3*cell+1] = near[cell] ? 160 : 0; img[3*cell+2] = 0; }
+    for (int r = cleaned.height - 1; r >= 0; --r) fwrite(&img[3 * size_t(r) * cleaned.width], 1, 3 * cleaned.width, f);
+    fclose(f);
+  }
   report.corridor_like_cells = ridge.size();
   report.coverage = ridge.empty() ? 0.0 : double(covered) / ridge.size();
   report.passed = report.worst_free_share >= 0.99 && report.connected;

@@ -132,7 +132,7 @@ TEST(OccupancyImport, TooNarrowAndBadOptions) {
 struct RealMap {
   const char* file;
   std::size_t min_nodes, max_nodes;
-  double min_coverage;
+  double min_length_m, min_coverage;
 };
 
 void import_real(const RealMap& expected) {
@@ -156,12 +156,17 @@ void import_real(const RealMap& expected) {
   EXPECT_GE(q.worst_free_share, 0.99) << q.worst_free_corridor;
   EXPECT_TRUE(q.connected);
   EXPECT_GE(q.width_consistent_share, 0.9);
+  EXPECT_GE(q.free_share, 0.999);
+  EXPECT_GE(result.graph.corridors.size(), result.graph.nodes.size());  // loops around obstacles
+  EXPECT_GE(length, expected.min_length_m);
   EXPECT_GE(q.coverage, expected.min_coverage);
   EXPECT_FALSE(validation::validate(result.graph).has_errors());
 }
 
-TEST(OccupancyImport, GatesDellComplexFloor2) { import_real({"gdc-2.yaml", 20, 2000, 0.0}); }
-TEST(OccupancyImport, IntelResearchLab) { import_real({"intel.yaml", 20, 2000, 0.0}); }
+// Measured (this importer, defaults): gdc-2 147 nodes, 172 corridors, 538 m, coverage 0.92;
+// intel 356 nodes, 424 corridors, 875 m, coverage 0.78 (cluttered rooms).
+TEST(OccupancyImport, GatesDellComplexFloor2) { import_real({"gdc-2.yaml", 80, 300, 450.0, 0.85}); }
+TEST(OccupancyImport, IntelResearchLab) { import_real({"intel.yaml", 200, 600, 700.0, 0.7}); }
 
 }  // namespace
 }  // namespace routegraph::importers

@@ -123,11 +123,12 @@ struct QualityReport {
   /// Weakly connected components of the graph; connected = (components == 1).
   std::size_t components = 0;
   bool connected = false;
-  /// Corridor-like free space: the ridge cells of the clearance field (cells whose clearance
-  /// is a local maximum across some direction, i.e. the pixel medial axis) with clearance in
-  /// [min_width_m / 2, corridor_max_width_m / 2]: the centre lines of every passage a robot
-  /// fits through and that is not a wide hall. coverage = share of those cells within
-  /// coverage_radius_m of a corridor.
+  /// Corridor-like free space: the centre cells of the passages, i.e. free cells with
+  /// clearance c in [min_width_m / 2, corridor_max_width_m / 2] that are ridges of the
+  /// clearance field (a maximum across some axis or diagonal) and the largest clearance
+  /// within c / 2 of them (which drops the ridges of wall bumps and room corners): the centre
+  /// lines of every passage a robot fits through that is not a wide hall.
+  /// coverage = share of those cells within coverage_radius_m of a corridor.
   double coverage = 0.0;
   std::size_t corridor_like_cells = 0;
   /// All of the above hold: worst_free_share >= 0.99, connected.
