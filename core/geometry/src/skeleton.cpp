@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <tuple>
@@ -68,21 +67,6 @@ bool touches_boundary(const Voronoi::Site_2& a, const Voronoi::Site_2& b) {
   return false;
 }
 
-// A deterministic jitter in [-1, 1) (splitmix64 of the index).
-double jitter(std::uint64_t index) {
-  std::uint64_t z = index + 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  return static_cast<double>(z >> 11) / static_cast<double>(1ull << 52) - 1.0;
-}
-
-struct PointHash {
-  std::size_t operator()(const SimplifyKernel::Point_2& p) const {
-    return std::hash<double>()(p.x()) * 31 + std::hash<double>()(p.y());
-  }
-};
-
 // The diagram's face order depends on memory addresses; sort vertices (by position, then
 // clearance) and edges so that the result depends on the input only.
 MedialAxis canonical(MedialAxis axis) {
@@ -118,26 +102,21 @@ std::vector<Ring> simplify_rings(const std::vector<Ring>& rings, double toleranc
   require_finite(rings, "simplify_rings");
   if (tolerance_m <= 0.0) return rings;
 
-  // Grid outlines give many equal costs; CGAL breaks such ties in an order that depends on
-  // memory addresses. A tiny deterministic jitter (1e-7 of the tolerance) makes the costs
-  // distinct so that the result depends on the input only; the original points are restored.
-  const double jitter_m = 1e-7 * tolerance_m;
-  std::unordered_map<SimplifyKernel::Point_2, model::Vec2, PointHash> original;
-  std::uint64_t counter = 0;
+  // Each ring is simplified on its own, in input order, in the triangulation of all rings
+  // (so it still cannot cross the others): simplifying all constraints at once visits them in
+  // an order that depends on memory addresses, and the grid's many equal costs make that
+  // order matter.
   SimplifyCt triangulation;
   std::vector<std::optional<SimplifyCt::Constraint_id>> ids(rings.size());
   for (std::size_t r = 0; r < rings.size(); ++r) {
     if (rings[r].size() < 3) continue;
     std::vector<SimplifyKernel::Point_2> points;
     points.reserve(rings[r].size());
-    for (const model::Vec2& p : rings[r]) {
-      points.emplace_back(p.x() + jitter_m * jitter(2 * counter), p.y() + jitter_m * jitter(2 * counter + 1));
-      original.emplace(points.back(), p);
-      ++counter;
-    }
+    for (const model::Vec2& p : rings[r]) points.emplace_back(p.x(), p.y());
     ids[r] = triangulation.insert_constraint(points.begin(), points.end(), /*close=*/true);
   }
-  PS::simplify(triangulation, PS::Squared_distance_cost(), PS::Stop_above_cost_threshold(tolerance_m * tolerance_m));
+  for (const auto& id : ids)
+    if (id) PS::simplify(triangulation, *id, PS::Squared_distance_cost(), PS::Stop_above_cost_threshold(tolerance_m * tolerance_m));
 
   std::vector<Ring> simplified(rings.size());
   for (std::size_t r = 0; r < rings.size(); ++r) {
@@ -148,7 +127,7 @@ std::vector<Ring> simplify_rings(const std::vector<Ring>& rings, double toleranc
     Ring ring;
     for (auto it = triangulation.points_in_constraint_begin(*ids[r]);
          it != triangulation.points_in_constraint_end(*ids[r]); ++it)
-      ring.push_back(original.at(*it));
+      ring.emplace_back(it->x(), it->y());
     if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
     simplified[r] = ring.size() >= 3 ? std::move(ring) : rings[r];
   }

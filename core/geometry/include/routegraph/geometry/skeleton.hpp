@@ -17,11 +17,12 @@ using Ring = std::vector<model::Vec2>;
 
 /// Simplifies every ring so that no ring vertex moves further than tolerance_m from the
 /// original ring (CGAL Polyline_simplification_2, squared-distance cost, stop above
-/// tolerance_m^2), never making rings cross themselves or each other (the simplification runs
-/// on a constrained triangulation of all rings together). Rings keep their order and
-/// orientation; a ring that would shrink below 3 vertices is returned unsimplified.
-/// Input rings must be simple and disjoint except at shared vertices. tolerance_m <= 0 returns
-/// the input. Throws ContractError for a non-finite tolerance or a non-finite point.
+/// tolerance_m^2), never making rings cross themselves or each other: each ring is simplified
+/// in turn, in input order, inside a constrained triangulation of all rings (so the result
+/// depends on the input only). Rings keep their order and orientation; a ring that would
+/// shrink below 3 vertices is returned unsimplified. Input rings must be simple and disjoint
+/// except at shared vertices. tolerance_m <= 0 returns the input. Throws ContractError for a
+/// non-finite tolerance or a non-finite point.
 std::vector<Ring> simplify_rings(const std::vector<Ring>& rings, double tolerance_m);
 
 struct MedialAxisOptions {
