@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <tuple>
@@ -40,6 +41,27 @@ using SimplifyTds = CGAL::Triangulation_data_structure_2<PS::Vertex_base_2<Simpl
                                                          CGAL::Constrained_triangulation_face_base_2<SimplifyKernel>>;
 using SimplifyCdt = CGAL::Constrained_Delaunay_triangulation_2<SimplifyKernel, SimplifyTds, CGAL::Exact_predicates_tag>;
 using SimplifyCt = CGAL::Constrained_triangulation_plus_2<SimplifyCdt>;
+
+// CGAL's squared-distance cost plus a tiny tie-breaker derived from the vertex position.
+// Grid outlines give many equal costs, and CGAL visits the constraints (hence breaks ties) in
+// an order that depends on memory addresses; distinct costs make the result depend on the
+// input only. The tie-breaker is below 1e-9 x tolerance^2, far below any real difference.
+struct TieBrokenCost {
+  double scale;
+  template <class CDT>
+  boost::optional<typename CDT::Geom_traits::FT> operator()(
+      const CGAL::Constrained_triangulation_plus_2<CDT>& triangulation,
+      typename CGAL::Constrained_triangulation_plus_2<CDT>::Vertices_in_constraint_iterator vertex) const {
+    auto cost = PS::Squared_distance_cost()(triangulation, vertex);
+    if (!cost) return cost;
+    const auto& p = (*vertex)->point();
+    std::uint64_t z = std::hash<double>()(p.x()) * 0x9E3779B97F4A7C15ull ^ std::hash<double>()(p.y());
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return *cost + scale * (static_cast<double>(z >> 11) / static_cast<double>(1ull << 53));
+  }
+};
 
 // --- segment Voronoi diagram ----------------------------------------------------------------
 
@@ -102,10 +124,6 @@ std::vector<Ring> simplify_rings(const std::vector<Ring>& rings, double toleranc
   require_finite(rings, "simplify_rings");
   if (tolerance_m <= 0.0) return rings;
 
-  // Each ring is simplified on its own, in input order, in the triangulation of all rings
-  // (so it still cannot cross the others): simplifying all constraints at once visits them in
-  // an order that depends on memory addresses, and the grid's many equal costs make that
-  // order matter.
   SimplifyCt triangulation;
   std::vector<std::optional<SimplifyCt::Constraint_id>> ids(rings.size());
   for (std::size_t r = 0; r < rings.size(); ++r) {
@@ -115,8 +133,8 @@ std::vector<Ring> simplify_rings(const std::vector<Ring>& rings, double toleranc
     for (const model::Vec2& p : rings[r]) points.emplace_back(p.x(), p.y());
     ids[r] = triangulation.insert_constraint(points.begin(), points.end(), /*close=*/true);
   }
-  for (const auto& id : ids)
-    if (id) PS::simplify(triangulation, *id, PS::Squared_distance_cost(), PS::Stop_above_cost_threshold(tolerance_m * tolerance_m));
+  PS::simplify(triangulation, TieBrokenCost{tolerance_m * tolerance_m * 1e-9},
+               PS::Stop_above_cost_threshold(tolerance_m * tolerance_m));
 
   std::vector<Ring> simplified(rings.size());
   for (std::size_t r = 0; r < rings.size(); ++r) {

@@ -163,8 +163,8 @@ void import_real(const RealMap& expected) {
   EXPECT_FALSE(validation::validate(result.graph).has_errors());
 }
 
-// Measured (this importer, defaults): gdc-2 145 nodes, 170 corridors, 538 m, coverage 0.92;
-// intel 370 nodes, 437 corridors, 876 m, coverage 0.79 (cluttered rooms).
+// Measured (this importer, defaults): gdc-2 145 nodes, 170 corridors, 537 m, coverage 0.92;
+// intel 349 nodes, 415 corridors, 841 m, coverage 0.76 (cluttered rooms).
 TEST(OccupancyImport, GatesDellComplexFloor2) { import_real({"gdc-2.yaml", 80, 300, 450.0, 0.85}); }
 TEST(OccupancyImport, IntelResearchLab) { import_real({"intel.yaml", 200, 600, 700.0, 0.7}); }
 

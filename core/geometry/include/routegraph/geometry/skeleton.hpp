@@ -17,9 +17,9 @@ using Ring = std::vector<model::Vec2>;
 
 /// Simplifies every ring so that no ring vertex moves further than tolerance_m from the
 /// original ring (CGAL Polyline_simplification_2, squared-distance cost, stop above
-/// tolerance_m^2), never making rings cross themselves or each other: each ring is simplified
-/// in turn, in input order, inside a constrained triangulation of all rings (so the result
-/// depends on the input only). Rings keep their order and orientation; a ring that would
+/// tolerance_m^2), never making rings cross themselves or each other (the simplification runs
+/// on a constrained triangulation of all rings; equal costs are broken by vertex position so
+/// that the result depends on the input only). Rings keep their order and orientation; a ring that would
 /// shrink below 3 vertices is returned unsimplified. Input rings must be simple and disjoint
 /// except at shared vertices. tolerance_m <= 0 returns the input. Throws ContractError for a
 /// non-finite tolerance or a non-finite point.
