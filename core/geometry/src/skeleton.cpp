@@ -13,10 +13,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <numeric>
-#include <tuple>
 #include <optional>
+#include <tuple>
 #include <unordered_map>
 #include <utility>
 

@@ -1,7 +1,9 @@
 // The occupancy-grid import pipeline (stages in free_space.cpp, corridors.cpp, quality.cpp;
 // the CGAL medial axis and simplification in routegraph::geometry).
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 
 #include "internal.hpp"
 #include "routegraph/error.hpp"

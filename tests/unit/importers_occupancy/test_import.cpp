@@ -168,5 +168,19 @@ void import_real(const RealMap& expected) {
 TEST(OccupancyImport, GatesDellComplexFloor2) { import_real({"gdc-2.yaml", 80, 300, 450.0, 0.85}); }
 TEST(OccupancyImport, IntelResearchLab) { import_real({"intel.yaml", 200, 600, 700.0, 0.7}); }
 
+// CGAL breaks ties by memory address in places; the importer must not depend on that.
+TEST(OccupancyImport, SameMapSameGraphWithinOneProcess) {
+  const std::filesystem::path yaml = std::filesystem::path(ROUTEGRAPH_SHARED_DATA) / "maps" / "intel.yaml";
+  if (!std::filesystem::exists(yaml)) GTEST_SKIP() << yaml << " is absent";
+  const OccupancyImport first = import_occupancy(yaml.string());
+  const OccupancyImport second = import_occupancy(yaml.string());
+  ASSERT_EQ(first.corridor_lines.size(), second.corridor_lines.size());
+  for (std::size_t i = 0; i < first.corridor_lines.size(); ++i) {
+    ASSERT_EQ(first.corridor_lines[i].points, second.corridor_lines[i].points) << i;
+    ASSERT_EQ(first.corridor_lines[i].width, second.corridor_lines[i].width) << i;
+  }
+  EXPECT_EQ(first.graph.nodes.size(), second.graph.nodes.size());
+}
+
 }  // namespace
 }  // namespace routegraph::importers

@@ -44,7 +44,9 @@ struct MedialAxis {
 /// points). Keeps the Voronoi edges whose two end vertices are finite, satisfy `inside` and
 /// have clearance >= options.min_clearance_m, and drops the bisectors that touch the
 /// boundary (between a segment and its own end point, or two segments sharing an end point).
-/// Parabolic arcs (point-segment bisectors) are returned as their chords.
+/// Parabolic arcs (point-segment bisectors) are returned as their chords. Vertices come
+/// sorted by position (coincident ones merged), edges sorted and unique, so that the result
+/// depends on the input only (CGAL's face order depends on memory addresses).
 /// Rings with fewer than 3 vertices are ignored. Throws ContractError for non-finite points or
 /// a negative min_clearance_m.
 MedialAxis medial_axis(const std::vector<Ring>& rings,
