@@ -27,7 +27,7 @@ struct ImportOptions {
 const std::vector<Kind>& kinds() {
   static const std::vector<Kind> all = [] {
     std::vector<Kind> list;
-    for (auto family : {import::trajectory_kinds})
+    for (auto family : {import::trajectory_kinds, import::line_kinds})
       for (Kind& kind : family()) list.push_back(std::move(kind));
     return list;
   }();
@@ -54,8 +54,7 @@ int run_import(const ImportOptions& options, const Context& context) {
   const model::Graph& graph = imported.graph;
   const model::Topology topology(graph);
   const validation::Report validation = validation::validate(graph);
-  double total = 0.0;
-  for (const model::Corridor& c : graph.corridors) total += model::corridor_length(graph, c);
+  const double total = model::total_length(graph);
 
   Json report = Json::object();
   report["kind"] = options.kind;
@@ -77,9 +76,17 @@ int run_import(const ImportOptions& options, const Context& context) {
       std::replace(label.begin(), label.end(), '_', ' ');
       label += ':';
       label.resize(std::max<std::size_t>(label.size() + 1, 17), ' ');
-      const std::string text = value.is_number_float() ? format_fixed(value.get<double>(), 2) + " m"
-                               : value.is_string()     ? value.get<std::string>()
-                                                       : value.dump();
+      if (value.is_array()) continue;  // per-element lists are for --report-json
+      std::string text;
+      if (value.is_object()) {  // counts by reason: "reason count, reason count"
+        for (const auto& [reason, count] : value.items())
+          text += (text.empty() ? "" : ", ") + reason + " " + count.dump();
+        if (text.empty()) text = "none";
+      } else {
+        text = value.is_number_float() ? format_fixed(value.get<double>(), 2) + (key.ends_with("_m") ? " m" : "")
+               : value.is_string()     ? value.get<std::string>()
+                                       : value.dump();
+      }
       std::cout << label << text << '\n';
     }
     std::cout << "validation:      " << counted(validation.errors, "error") << ", "

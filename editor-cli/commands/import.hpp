@@ -40,5 +40,7 @@ struct Kind {
 
 /// The trajectory kind (import_trajectory.cpp).
 std::vector<Kind> trajectory_kinds();
+/// osm, geojson, svg, indoorgml: readers and the topology builder (import_lines.cpp).
+std::vector<Kind> line_kinds();
 
 }  // namespace routegraph::cli::import

@@ -1,6 +1,8 @@
 #include "routegraph/model/graph.hpp"
 
 #include <algorithm>
+#include <string_view>
+#include <unordered_map>
 
 #include "routegraph/error.hpp"
 
@@ -37,6 +39,27 @@ std::vector<Vec2> corridor_polyline(const Graph& graph, const Corridor& corridor
 double corridor_length(const Graph& graph, const Corridor& corridor) {
   if (corridor.measured_length) return *corridor.measured_length;
   return polyline_length(corridor_polyline(graph, corridor));
+}
+
+double total_length(const Graph& graph) {
+  std::unordered_map<std::string_view, const Node*> nodes;
+  nodes.reserve(graph.nodes.size());
+  for (const Node& node : graph.nodes) nodes.emplace(node.id, &node);  // the first of duplicates
+  double total = 0.0;
+  for (const Corridor& corridor : graph.corridors) {
+    if (corridor.measured_length) {
+      total += *corridor.measured_length;
+    } else if (corridor.geometry.size() >= 2) {
+      total += polyline_length(corridor.geometry);
+    } else {
+      const auto from = nodes.find(corridor.from), to = nodes.find(corridor.to);
+      if (from == nodes.end() || to == nodes.end())
+        throw ContractError("corridor '" + corridor.id + "' refers to missing node '" +
+                            (from == nodes.end() ? corridor.from : corridor.to) + "'");
+      total += (to->second->position - from->second->position).norm();
+    }
+  }
+  return total;
 }
 
 }  // namespace routegraph::model

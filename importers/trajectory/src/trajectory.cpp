@@ -241,8 +241,7 @@ model::Graph graph_from_trajectory(const drives::Drive& truth, const TrajectoryO
     report->corridors = graph.corridors.size();
     report->dropped_nodes = dropped;
     report->measured_widths = measured;
-    report->total_length_m = 0.0;
-    for (const model::Corridor& c : graph.corridors) report->total_length_m += model::corridor_length(graph, c);
+    report->total_length_m = model::total_length(graph);
   }
   return graph;
 }

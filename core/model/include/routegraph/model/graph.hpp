@@ -51,7 +51,8 @@ struct Graph {
   std::vector<Node> nodes;          ///< in stable (file) order
   std::vector<Corridor> corridors;  ///< in stable (file) order
 
-  /// Linear look-ups by id; nullptr if absent. For many look-ups build a GraphIndex.
+  /// Linear look-ups by id; nullptr if absent. For many look-ups use a Topology (topology.hpp),
+  /// which indexes the ids once.
   const Node* find_node(const std::string& id) const;
   Node* find_node(const std::string& id);
   const Corridor* find_corridor(const std::string& id) const;
@@ -68,5 +69,9 @@ std::vector<Vec2> corridor_polyline(const Graph& graph, const Corridor& corridor
 /// Length in metres used by every algorithm: measured_length if set, else the polyline length.
 /// Throws ContractError like corridor_polyline.
 double corridor_length(const Graph& graph, const Corridor& corridor);
+
+/// Sum of corridor_length over all corridors, metres, in O(nodes + corridors) (the node ids are
+/// indexed once). Throws ContractError like corridor_polyline.
+double total_length(const Graph& graph);
 
 }  // namespace routegraph::model
