@@ -8,5 +8,6 @@ target_compile_definitions(routegraph PRIVATE ROUTEGRAPH_VERSION="${PROJECT_VERS
 target_link_libraries(routegraph PRIVATE routegraph::io routegraph::validation routegraph::geo
                       routegraph::localization routegraph::simulation routegraph::drives routegraph::evaluation
                       routegraph::importers_trajectory routegraph::importers_polylines routegraph::importers_osm
-                      routegraph::importers_geojson routegraph::importers_svg routegraph::importers_indoorgml routegraph::model CLI11::CLI11 nlohmann_json::nlohmann_json)
+                      routegraph::importers_geojson routegraph::importers_svg routegraph::importers_indoorgml routegraph::importers_occupancy
+                      routegraph::model CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS routegraph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -27,7 +27,7 @@ struct ImportOptions {
 const std::vector<Kind>& kinds() {
   static const std::vector<Kind> all = [] {
     std::vector<Kind> list;
-    for (auto family : {import::trajectory_kinds, import::line_kinds})
+    for (auto family : {import::trajectory_kinds, import::line_kinds, import::occupancy_kinds})
       for (Kind& kind : family()) list.push_back(std::move(kind));
     return list;
   }();
@@ -79,8 +79,13 @@ int run_import(const ImportOptions& options, const Context& context) {
       if (value.is_array()) continue;  // per-element lists are for --report-json
       std::string text;
       if (value.is_object()) {  // counts by reason: "reason count, reason count"
-        for (const auto& [reason, count] : value.items())
-          text += (text.empty() ? "" : ", ") + reason + " " + count.dump();
+        for (const auto& [name, item] : value.items()) {
+          if (item.is_string() && item.get<std::string>().empty()) continue;
+          const std::string shown = item.is_number_float() ? format_fixed(item.get<double>(), 3)
+                                    : item.is_string()     ? item.get<std::string>()
+                                                           : item.dump();
+          text += (text.empty() ? "" : ", ") + name + " " + shown;
+        }
         if (text.empty()) text = "none";
       } else {
         text = value.is_number_float() ? format_fixed(value.get<double>(), 2) + (key.ends_with("_m") ? " m" : "")
@@ -93,6 +98,11 @@ int run_import(const ImportOptions& options, const Context& context) {
               << counted(validation.warnings, "warning") << ", " << counted(validation.infos, "info") << '\n';
   }
   if (!options.report_json.empty()) write_report_json(options.report_json, report);
+  if (!options.common.svg.empty()) {
+    io::SvgOptions svg;
+    svg.overlays = imported.overlays;
+    io::write_file_atomic(options.common.svg, io::write_svg(graph, svg));
+  }
 
   OutputTarget target;
   target.output = options.output;
@@ -120,6 +130,10 @@ Registration register_import(CLI::App& app, const Context& context) {
                        "metres: width of corridors the input gives none (trajectory: default 2)")
             ->check(positive_metres());
         sub.add_option("--name", o.common.graph_name, "graph name (default: the input's file name)");
+        sub.add_option("--origin", o.common.origin,
+                       "osm, geojson: LAT,LON of the local frame's origin (default: the data's centre); occupancy: "
+                       "LAT,LON[,YAW_DEG] of the map frame's (0, 0), YAW_DEG the heading of its x axis from east");
+        sub.add_option("--svg", o.common.svg, "also draw the imported graph (occupancy: over the map's free space)");
         sub.add_flag("--skip-bad-lines", o.common.skip_bad_lines,
                      "skip malformed input lines (counted) instead of failing");
         for (const Kind& kind : kinds())

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "commands/commands.hpp"
+#include "routegraph/io/formats.hpp"
 #include "routegraph/model/graph.hpp"
 
 namespace routegraph::cli::import {
@@ -18,6 +19,8 @@ namespace routegraph::cli::import {
 struct CommonOptions {
   std::optional<double> default_width_m;  ///< --default-width: metres, for corridors without one
   std::string graph_name;                 ///< --name: Graph::name (default: the input's file name)
+  std::string origin;                     ///< --origin: LAT,LON (osm, geojson), LAT,LON[,YAW_DEG] (occupancy)
+  std::string svg;                        ///< --svg: also draw the result (written by import.cpp)
   bool skip_bad_lines = false;            ///< --skip-bad-lines (line-based inputs)
 };
 
@@ -25,6 +28,7 @@ struct CommonOptions {
 struct Imported {
   model::Graph graph;
   Json report = Json::object();
+  std::vector<io::SvgOverlay> overlays;  ///< drawn over the graph with --svg (e.g. the map's free space)
 };
 
 /// A kind of input.
@@ -42,5 +46,7 @@ struct Kind {
 std::vector<Kind> trajectory_kinds();
 /// osm, geojson, svg, indoorgml: readers and the topology builder (import_lines.cpp).
 std::vector<Kind> line_kinds();
+/// occupancy: ROS occupancy grids through the medial axis (import_occupancy.cpp).
+std::vector<Kind> occupancy_kinds();
 
 }  // namespace routegraph::cli::import

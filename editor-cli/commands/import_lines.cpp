@@ -2,6 +2,7 @@
 // svg, indoorgml) -> the topology builder (importers/polylines) -> route graph. The builder's
 // options are shared by the four kinds.
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "commands/import.hpp"
@@ -18,7 +19,6 @@ namespace {
 struct LinesState {
   importers::BuildOptions build;
   bool keep_all_components = false;
-  std::string origin;                       // "LAT,LON" (osm, geojson)
   std::string tags;                         // osm tag filter
   std::optional<double> scale;              // svg metres per root user unit
   std::vector<std::string> controls;        // svg "X,Y=LAT,LON" (two)
@@ -30,6 +30,8 @@ struct LinesState {
 std::optional<model::GeoOrigin> parse_origin(const std::string& text) {
   if (text.empty()) return std::nullopt;
   const model::Vec2 latlon = parse_xy(text, "--origin (LAT,LON)");
+  if (std::abs(latlon.x()) > 90.0 || std::abs(latlon.y()) > 180.0)
+    throw UsageError("--origin '" + text + "': latitude must be in [-90, 90], longitude in [-180, 180]");
   return model::GeoOrigin{latlon.x(), latlon.y(), 0.0};
 }
 
@@ -83,7 +85,7 @@ Imported run_osm(const LinesState& state, const std::string& input, const Common
                  const Context& context) {
   importers::OsmOptions options;
   if (!state.tags.empty()) options.filter = importers::OsmTagFilter::parse(state.tags);
-  options.origin = parse_origin(state.origin);
+  options.origin = parse_origin(common.origin);
   Progress progress(context.quiet, "reading " + input, 0);
   options.progress = [&](std::size_t done, std::size_t total) {
     if (total > 0) progress.update(static_cast<std::size_t>(1000.0 * static_cast<double>(done) / total));
@@ -104,7 +106,7 @@ Imported run_osm(const LinesState& state, const std::string& input, const Common
 
 Imported run_geojson(const LinesState& state, const std::string& input, const CommonOptions& common, const Context&) {
   importers::GeojsonLinesOptions options;
-  options.origin = parse_origin(state.origin);
+  options.origin = parse_origin(common.origin);
   importers::GeojsonLinesImport geojson = importers::read_geojson_lines(input, options);
   // A finished graph (node and corridor features with ids) is read as it is, not rebuilt.
   if (geojson.report.looks_like_graph_geojson)
@@ -158,7 +160,6 @@ void add_build_options(CLI::App& sub, LinesState& s) {
       ->check(CLI::NonNegativeNumber);
   g->add_flag("--keep-all-components", s.keep_all_components,
               "keep every connected component (default: only the largest)");
-  g->add_option("--origin", s.origin, "osm, geojson: LAT,LON of the local frame's origin (default: the data's centre)");
   g->add_option("--tags", s.tags,
                 "osm: ways to keep, 'key=value|value,key' (default: the pedestrian network, see the man page)");
   g->add_option("--scale", s.scale, "svg: metres per user unit of the root <svg> (after transforms and viewBox)")

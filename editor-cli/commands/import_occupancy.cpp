@@ -1,0 +1,139 @@
+// `routegraph import occupancy MAP.yaml`: a ROS map_server occupancy grid -> free-space polygons
+// -> medial axis -> straight corridors with widths (importers/occupancy). --svg draws the
+// graph over the free space; --origin geo-references the map frame.
+#include <cmath>
+#include <numbers>
+
+#include "commands/import.hpp"
+#include "progress.hpp"
+#include "routegraph/importers/occupancy.hpp"
+
+namespace routegraph::cli::import {
+namespace {
+
+struct OccupancyState {
+  importers::OccupancyOptions options;
+};
+
+// LAT,LON[,YAW_DEG]: the map frame's (0, 0) and the heading of its x axis (degrees
+// counter-clockwise from east, default 0).
+struct MapOrigin {
+  model::GeoOrigin geo;
+  double yaw_deg = 0.0;
+};
+
+std::optional<MapOrigin> parse_map_origin(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  const std::vector<std::string> parts = split_commas(text);
+  if (parts.size() != 2 && parts.size() != 3) throw UsageError("--origin '" + text + "': expected LAT,LON[,YAW_DEG]");
+  MapOrigin origin;
+  origin.geo.lat = parse_number(parts[0], "--origin latitude");
+  origin.geo.lon = parse_number(parts[1], "--origin longitude");
+  if (parts.size() == 3) origin.yaw_deg = parse_number(parts[2], "--origin yaw");
+  if (std::abs(origin.geo.lat) > 90.0 || std::abs(origin.geo.lon) > 180.0)
+    throw UsageError("--origin '" + text + "': latitude must be in [-90, 90], longitude in [-180, 180]");
+  return origin;
+}
+
+// With a yaw the positions turn into east-north axes, so that the local frame is ENU.
+void georeference(model::Graph& graph, const MapOrigin& origin) {
+  const double a = origin.yaw_deg * std::numbers::pi / 180.0, c = std::cos(a), s = std::sin(a);
+  const auto turn = [&](model::Vec2& p) { p = model::Vec2(c * p.x() - s * p.y(), s * p.x() + c * p.y()); };
+  if (origin.yaw_deg != 0.0) {
+    for (model::Node& node : graph.nodes) turn(node.position);
+    for (model::Corridor& corridor : graph.corridors)
+      for (model::Vec2& p : corridor.geometry) turn(p);
+  }
+  graph.origin = origin.geo;
+  graph.georeferenced = true;
+}
+
+// The map's free space as grey outlines, for --svg (in the graph's frame: turned like it).
+io::SvgOverlay free_space_overlay(const importers::OccupancyImport& result, const std::optional<MapOrigin>& origin) {
+  io::SvgOverlay walls{"free-space", "free space (outline of the cleaned map)", {}, "#7f7f7f", 1.0};
+  const double a = origin ? origin->yaw_deg * std::numbers::pi / 180.0 : 0.0, c = std::cos(a), s = std::sin(a);
+  const model::Vec2 gap(std::nan(""), std::nan(""));
+  const auto ring = [&](const std::vector<model::Vec2>& points) {
+    if (points.size() < 2) return;
+    if (!walls.points.empty()) walls.points.push_back(gap);
+    for (const model::Vec2& p : points) walls.points.emplace_back(c * p.x() - s * p.y(), s * p.x() + c * p.y());
+    walls.points.push_back(walls.points[walls.points.size() - points.size()]);  // closed
+  };
+  for (const auto& polygon : result.free_space) {
+    ring(polygon.outer);
+    for (const auto& hole : polygon.holes) ring(hole);
+  }
+  return walls;
+}
+
+Imported run_occupancy(const OccupancyState& state, const std::string& input, const CommonOptions& common,
+                       const Context& context) {
+  const std::optional<MapOrigin> origin = parse_map_origin(common.origin);  // usage errors first
+  importers::OccupancyOptions options = state.options;
+  if (common.default_width_m) options.build.default_width_m = common.default_width_m;
+  Progress progress(context.quiet, "importing " + input, 1000);
+  importers::OccupancyImport result = importers::import_occupancy(
+      input, options, [&](std::string_view, double fraction) { progress.update(static_cast<std::size_t>(1000 * fraction)); });
+  progress.finish();
+  Imported imported{std::move(result.graph)};
+  if (!common.svg.empty()) imported.overlays.push_back(free_space_overlay(result, origin));
+  imported.graph.name = common.graph_name.empty() ? std::filesystem::path(input).stem().string() : common.graph_name;
+  if (origin) georeference(imported.graph, *origin);
+  const auto& s = result.stats;
+  const auto& q = result.quality;
+  Json& r = imported.report;
+  r["free_cells"] = s.free_cells;
+  r["occupied_cells"] = s.occupied_cells;
+  r["unknown_cells"] = s.unknown_cells;
+  r["speckle_removed"] = s.speckle_free_components;
+  r["obstacle_islands_filled"] = s.obstacle_islands_filled;
+  r["eroded_cells"] = s.eroded_cells;
+  r["free_space_rings"] = s.rings;
+  r["skeleton_edges"] = s.skeleton_edges;
+  r["spurs_pruned"] = s.spurs_pruned;
+  r["junctions_merged"] = s.junctions_merged;
+  r["corridor_lines"] = s.corridor_lines;
+  r["quality"] = Json{{"free_share", q.free_share},
+                      {"worst_free_share", q.worst_free_share},
+                      {"worst_free_corridor", q.worst_free_corridor},
+                      {"width_consistent_share", q.width_consistent_share},
+                      {"components", q.components},
+                      {"coverage", q.coverage},
+                      {"passed", q.passed}};
+  if (!q.passed)
+    note(context, "quality: NOT passed (a corridor leaves free space or the graph is not connected; see the report)");
+  return imported;
+}
+
+}  // namespace
+
+std::vector<Kind> occupancy_kinds() {
+  auto state = std::make_shared<OccupancyState>();
+  Kind kind;
+  kind.name = "occupancy";
+  kind.what = "a ROS map_server occupancy grid (YAML + PGM): skeleton of the free space -> corridors with widths";
+  kind.add_options = [state](CLI::App& sub) {
+    auto* g = sub.add_option_group("occupancy", "options of the occupancy kind (importers/occupancy/README.md)");
+    auto& o = state->options;
+    g->add_option("--min-width", o.min_width_m, "metres: narrower passages are not corridors (default 0.5)")
+        ->check(CLI::NonNegativeNumber);
+    g->add_option("--prune-factor", o.prune_factor,
+                  "leaf branches shorter than this times their clearance are spurs and removed (default 2)")
+        ->check(CLI::NonNegativeNumber);
+    g->add_option("--robot-radius", o.robot_radius_m, "metres: erode the free space by this first (default 0)")
+        ->check(CLI::NonNegativeNumber);
+    g->add_option("--min-free-area", o.min_free_area_m2, "m^2: smaller free components are speckle (default 1)")
+        ->check(CLI::NonNegativeNumber);
+    g->add_option("--min-obstacle-area", o.min_obstacle_area_m2,
+                  "m^2: smaller obstacle islands become free (default 0.05)")
+        ->check(CLI::NonNegativeNumber);
+    g->add_option("--simplify", o.simplify_tolerance_m, "metres: free-space outline tolerance (default 0.1)")
+        ->check(CLI::NonNegativeNumber);
+  };
+  kind.run = [state](const std::string& input, const CommonOptions& common, const Context& context) {
+    return run_occupancy(*state, input, common, context);
+  };
+  return {kind};
+}
+
+}  // namespace routegraph::cli::import
