@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "internal.hpp"
+#include "routegraph/model/simplify.hpp"
 #include "routegraph/model/disjoint_sets.hpp"
 
 namespace routegraph::importers::occupancy_detail {
@@ -145,33 +146,9 @@ std::vector<Chain> all_chains(const AxisGraph& graph) {
 // split if its straight segment leaves free space (segment_free false).
 std::vector<std::size_t> douglas_peucker(const std::vector<Vec2>& points, double tolerance,
                                          const SegmentTest& segment_free) {
-  std::vector<std::uint8_t> keep(points.size(), 0);
-  keep.front() = keep.back() = 1;
-  std::vector<std::pair<std::size_t, std::size_t>> stack{{0, points.size() - 1}};
-  while (!stack.empty()) {
-    const auto [first, last] = stack.back();
-    stack.pop_back();
-    if (last <= first + 1) continue;
-    const Vec2 a = points[first], b = points[last];
-    const Vec2 ab = b - a;
-    const double length = ab.norm();
-    double worst = -1.0;
-    std::size_t worst_index = first;
-    for (std::size_t i = first + 1; i < last; ++i) {
-      const Vec2 ap = points[i] - a;
-      const double d = length > 1e-12 ? std::abs(ab.x() * ap.y() - ab.y() * ap.x()) / length : ap.norm();
-      if (d > worst) worst = d, worst_index = i;
-    }
-    if (worst > tolerance || !segment_free(a, b)) {
-      keep[worst_index] = 1;
-      stack.push_back({first, worst_index});
-      stack.push_back({worst_index, last});
-    }
-  }
-  std::vector<std::size_t> kept;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (keep[i]) kept.push_back(i);
-  return kept;
+  return model::douglas_peucker(points, tolerance, [&](std::size_t first, std::size_t last) {
+    return !segment_free(points[first], points[last]);
+  });
 }
 
 // Length-weighted median of the clearance along points[first..last] (edge midpoints).

@@ -60,6 +60,23 @@ bool is_area(const Tags& tags) {
   return false;
 }
 
+/// The way's vertical layer: its layer tag (an integer), else +1 for a bridge, -1 for a tunnel
+/// (values other than "no"), else 0. Ways on different layers cross without meeting.
+int layer_of(const Tags& tags) {
+  if (const std::string* layer = find_tag(tags, "layer")) {
+    int value = 0;
+    const auto [end, error] = std::from_chars(layer->data(), layer->data() + layer->size(), value);
+    if (error == std::errc() && end == layer->data() + layer->size()) return value;
+  }
+  const auto tagged = [&](const char* key) {
+    const std::string* value = find_tag(tags, key);
+    return value && *value != "no";
+  };
+  if (tagged("bridge")) return 1;
+  if (tagged("tunnel")) return -1;
+  return 0;
+}
+
 /// tinyxml2's error for one element, in words.
 std::string xml_error_text(const tinyxml2::XMLDocument& document) {
   switch (document.ErrorID()) {
@@ -188,6 +205,7 @@ class OsmReader {
       way.reverse = direction == Oneway::reverse;
     }
     if (const std::string* level = find_tag(tags, "level")) way.line.level = *level;
+    way.line.layer = layer_of(tags);
     if (const std::string* name = find_tag(tags, "name")) way.line.name = *name;
     ways_.push_back(std::move(way));
   }

@@ -136,6 +136,7 @@ model::Graph build_graph(const std::vector<SourceLine>& lines, const BuildOption
     }
     line.level = strings.intern(lines[i].level);
     line.name = strings.intern(lines[i].name);
+    line.layer = lines[i].layer;
     clean.push_back(std::move(line));
   }
 

@@ -7,6 +7,7 @@
 
 #include "internal.hpp"
 #include "routegraph/geometry/intersect.hpp"
+#include "routegraph/model/simplify.hpp"
 
 namespace routegraph::importers::detail {
 
@@ -72,6 +73,7 @@ std::vector<Edge> make_edges(const std::vector<CleanLine>& lines, const Noded& n
       if (lines[l].width && (!attributes.width || *lines[l].width > *attributes.width)) attributes.width = lines[l].width;
       if (!attributes.name) attributes.name = lines[l].name;
       if (!attributes.level) attributes.level = lines[l].level;
+      attributes.layer = lines[l].layer;  // pieces of one edge share their vertices, hence their layer
       if (edge.lines.empty() || edge.lines.back() != l) edge.lines.push_back(l);
     }
   }
@@ -161,27 +163,12 @@ std::vector<std::size_t> straighten(const Chain& chain, const std::vector<Vec2>&
 
   std::vector<std::size_t> splits{0};
   for (std::size_t b = 0; b + 1 < bends.size(); ++b) {
-    // Explicit stack: lines may have a million points.
-    std::vector<std::pair<std::size_t, std::size_t>> stack{{bends[b], bends[b + 1]}};
-    std::vector<std::size_t> found;
-    while (!stack.empty()) {
-      const auto [first, last] = stack.back();
-      stack.pop_back();
-      if (last - first < 2) continue;
-      const bool closed = (at(last) - at(first)).norm() <= 1e-9;  // a ring: the chord is a point
-      double worst = -1.0;
-      std::size_t worst_index = first;
-      for (std::size_t i = first + 1; i < last; ++i) {
-        const double d = closed ? (at(i) - at(first)).norm() : distance_to_segment(at(i), at(first), at(last));
-        if (d > worst) worst = d, worst_index = i;
-      }
-      if (!closed && worst <= chain.tolerance) continue;
-      found.push_back(worst_index);
-      stack.emplace_back(first, worst_index);
-      stack.emplace_back(worst_index, last);
-    }
-    std::sort(found.begin(), found.end());
-    splits.insert(splits.end(), found.begin(), found.end());
+    std::vector<Vec2> span;
+    for (std::size_t i = bends[b]; i <= bends[b + 1]; ++i) span.push_back(at(i));
+    // A ring (the chord is a point) is split at its farthest vertex whatever the tolerance.
+    const auto ring = [&](std::size_t first, std::size_t last) { return (span[last] - span[first]).norm() <= 1e-9; };
+    const std::vector<std::size_t> kept = model::douglas_peucker(span, chain.tolerance, ring);
+    for (std::size_t k = 1; k + 1 < kept.size(); ++k) splits.push_back(bends[b] + kept[k]);
     splits.push_back(bends[b + 1]);
   }
   return splits;

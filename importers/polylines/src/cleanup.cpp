@@ -135,7 +135,7 @@ std::size_t split_at_crossings(WorkGraph& graph) {
     const std::uint32_t ids[2] = {static_cast<std::uint32_t>(crossing.tag_a), static_cast<std::uint32_t>(crossing.tag_b)};
     const WorkCorridor& a = graph.corridors[ids[0]];
     const WorkCorridor& b = graph.corridors[ids[1]];
-    if (levels_conflict(a.attributes.level, b.attributes.level)) continue;
+    if (apart(a.attributes.level, a.attributes.layer, b.attributes.level, b.attributes.layer)) continue;
     if (std::minmax(a.from, a.to) == std::minmax(b.from, b.to)) continue;  // duplicates: merged later
     std::uint32_t node = kNoIndex;
     for (const WorkCorridor* c : {&a, &b})

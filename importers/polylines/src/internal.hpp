@@ -35,10 +35,15 @@ struct CleanLine {
   bool oneway = false;
   int level = 0;                 // StringTable id
   int name = 0;                  // StringTable id
+  int layer = 0;                 // SourceLine::layer
 };
 
 /// Two levels conflict (a bridge, not a meeting) when both are set and differ.
 inline bool levels_conflict(int a, int b) { return a != 0 && b != 0 && a != b; }
+/// Lines cross without meeting: on conflicting levels or on different layers.
+inline bool apart(int level_a, int layer_a, int level_b, int layer_b) {
+  return levels_conflict(level_a, level_b) || layer_a != layer_b;
+}
 
 /// The attributes that must agree for two pieces of line to form one corridor.
 struct Attributes {
@@ -47,8 +52,9 @@ struct Attributes {
   std::optional<double> width;
   int name = 0;
   int level = 0;
+  int layer = 0;
   bool same_except_direction(const Attributes& other) const {
-    return width == other.width && name == other.name && level == other.level;
+    return width == other.width && name == other.name && level == other.level && layer == other.layer;
   }
 };
 

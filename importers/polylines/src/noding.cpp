@@ -72,7 +72,9 @@ std::vector<Insertion> crossing_insertions(const std::vector<CleanLine>& lines) 
   std::vector<Insertion> insertions;
   for (const geometry::Crossing& crossing : geometry::intersect(segments, options)) {
     const std::size_t tags[2] = {crossing.tag_a, crossing.tag_b};
-    if (levels_conflict(lines[owner[tags[0]].first].level, lines[owner[tags[1]].first].level)) continue;  // bridge
+    const CleanLine& x = lines[owner[tags[0]].first];
+    const CleanLine& y = lines[owner[tags[1]].first];
+    if (apart(x.level, x.layer, y.level, y.layer)) continue;  // a bridge or tunnel
     // A meeting at a segment end (a T, a vertex on the other line) is put exactly on that end
     // so that the vertex registry makes it one vertex.
     Vec2 point = crossing.point;
@@ -157,7 +159,7 @@ std::size_t snap_ends(const std::vector<CleanLine>& lines, double tolerance, Ver
       double best_t = 0.0;
       grid.near(p, tolerance, [&](std::uint32_t s) {
         const auto& [other, j] = segments[s];
-        if (other == l || levels_conflict(lines[l].level, lines[other].level)) return;
+        if (other == l || apart(lines[l].level, lines[l].layer, lines[other].level, lines[other].layer)) return;
         if (lines_at.has(end_vertex, other) || lines_at.has(v, other)) return;  // already on it
         const Vec2& a = positions[forest.find(sequences[other][j])];
         const Vec2& b = positions[forest.find(sequences[other][j + 1])];

@@ -7,6 +7,7 @@
 #include "routegraph/localization/generalizer.hpp"
 
 #include "routegraph/error.hpp"
+#include "routegraph/model/simplify.hpp"
 
 namespace routegraph::importers::detail {
 namespace {
@@ -22,25 +23,12 @@ std::pair<double, std::size_t> farthest(const std::vector<PathPoint>& path, std:
   return {worst, at};
 }
 
-// Douglas-Peucker vertex indices, in path order (iterative: paths have thousands of points).
+// Douglas-Peucker vertex indices, in path order.
 std::vector<std::size_t> douglas_peucker(const std::vector<PathPoint>& path, double tolerance) {
-  std::vector<bool> keep(path.size(), false);
-  keep.front() = keep.back() = true;
-  std::vector<std::pair<std::size_t, std::size_t>> todo{{0, path.size() - 1}};
-  while (!todo.empty()) {
-    const auto [first, last] = todo.back();
-    todo.pop_back();
-    if (last <= first + 1) continue;
-    const auto [worst, at] = farthest(path, first, last);
-    if (worst <= tolerance) continue;
-    keep[at] = true;
-    todo.push_back({first, at});
-    todo.push_back({at, last});
-  }
-  std::vector<std::size_t> vertices;
-  for (std::size_t i = 0; i < path.size(); ++i)
-    if (keep[i]) vertices.push_back(i);
-  return vertices;
+  std::vector<Vec2> points;
+  points.reserve(path.size());
+  for (const PathPoint& p : path) points.push_back(p.position);
+  return model::douglas_peucker(points, tolerance);
 }
 
 }  // namespace

@@ -330,5 +330,17 @@ TEST(Osm, ReadsFilesAndNamesThem) {
   EXPECT_THROW(read_osm(path), InputError);  // missing file
 }
 
+TEST(Osm, BridgesTunnelsAndLayersGiveTheLineItsLayer) {
+  const auto result = parse(osm(way(10, {1, 2}, {{"highway", "footway"}, {"bridge", "yes"}}) +
+                                way(11, {2, 3}, {{"highway", "footway"}, {"tunnel", "building_passage"}}) +
+                                way(12, {3, 4}, {{"highway", "footway"}, {"layer", "-2"}, {"bridge", "yes"}}) +
+                                way(13, {4, 1}, {{"highway", "footway"}, {"bridge", "no"}, {"layer", "x"}})));
+  ASSERT_EQ(result.lines.size(), 4u);
+  EXPECT_EQ(result.lines[0].layer, 1);   // bridge
+  EXPECT_EQ(result.lines[1].layer, -1);  // tunnel
+  EXPECT_EQ(result.lines[2].layer, -2);  // layer wins
+  EXPECT_EQ(result.lines[3].layer, 0);   // bridge=no, a layer that is no number
+}
+
 }  // namespace
 }  // namespace routegraph::importers

@@ -327,6 +327,31 @@ TEST(BuildGraph, LevelIsKeptAndDifferentLevelsDoNotCross) {
   EXPECT_EQ(build_graph({upper, lower}).corridors.size(), 4u);
 }
 
+TEST(BuildGraph, LinesOnDifferentLayersCrossWithoutMeetingButJoinAtSharedVertices) {
+  // A road bridge (layer 1) over a footway (layer 0): no crossing node, no snap; its ramps
+  // (layer 0) share the bridge's end vertices and join it there.
+  SourceLine footway = make_line("footway", {{0, -10}, {0, 10}});
+  SourceLine bridge = make_line("bridge", {{-10, 0}, {10, 0}});
+  bridge.layer = 1;
+  SourceLine ramp = make_line("ramp", {{10, 0}, {20, 0.2}});
+  BuildReport report;
+  const auto graph = build_graph({footway, bridge, ramp}, keep_all(), &report);
+  EXPECT_EQ(report.crossings, 0u);
+  EXPECT_EQ(node_at(graph, {0, 0}), nullptr);
+  EXPECT_EQ(graph.corridors.size(), 3u);  // footway, bridge, ramp (joined at (10, 0))
+  ASSERT_NE(node_at(graph, {10, 0}), nullptr);
+  EXPECT_EQ(degree(graph, node_at(graph, {10, 0})->id), 2u);
+  // A tunnel end 0.3 m from the bridge does not snap onto it either.
+  SourceLine tunnel = make_line("tunnel", {{5, -10}, {5, -0.3}});
+  tunnel.layer = -1;
+  BuildReport snapped;
+  (void)build_graph({footway, bridge, tunnel}, keep_all(), &snapped);
+  EXPECT_EQ(snapped.snapped_ends, 0u);
+  // The same lines on one layer meet.
+  bridge.layer = 0;
+  EXPECT_EQ(build_graph({footway, bridge}).corridors.size(), 4u);
+}
+
 TEST(BuildGraph, WidthsNamesAndDefaultWidth) {
   SourceLine wide = make_line("wide", {{0, 0}, {10, 0}});
   wide.width = 2.5;

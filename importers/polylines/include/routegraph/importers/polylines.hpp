@@ -23,6 +23,10 @@ struct SourceLine {
   std::optional<double> width;       ///< metres, free width if the source says so
   bool oneway = false;               ///< true: only first -> last point may be driven
   std::optional<std::string> level;  ///< floor / level label, kept on the nodes of this line
+  /// Vertical layer within a level (OSM layer, bridges above 0, tunnels below): lines on
+  /// different layers cross without meeting (no crossing node, no snap); they still join at
+  /// vertices they share.
+  int layer = 0;
   std::optional<std::string> name;   ///< human label, kept on the corridors
 };
 
