@@ -84,6 +84,7 @@ Imported build(std::vector<importers::SourceLine> lines, const std::optional<mod
 Imported run_osm(const LinesState& state, const std::string& input, const CommonOptions& common,
                  const Context& context) {
   importers::OsmOptions options;
+  options.skip_bad_ways = common.skip_bad_lines;
   if (!state.tags.empty()) options.filter = importers::OsmTagFilter::parse(state.tags);
   options.origin = parse_origin(common.origin);
   Progress progress(context.quiet, "reading " + input, 0);

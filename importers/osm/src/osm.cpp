@@ -29,6 +29,8 @@ struct NodePosition {
 
 /// A way that passed the filter, waiting for its nodes (they may follow it in the file).
 struct PendingWay {
+  std::int64_t id = 0;
+  int file_line = 0;  // of the <way> in the file, for errors
   std::vector<std::int64_t> refs;
   SourceLine line;  // attributes only; points filled once all nodes are known
   bool reverse = false;
@@ -185,6 +187,7 @@ class OsmReader {
       return;
     }
     if (std::none_of(refs.begin(), refs.end(), [&](std::int64_t ref) { return ref != refs.front(); })) {
+      // Degenerate but harmless (real extracts have them: the Pickle campus one): dropped, counted.
       ++dropped[osm_drop::fewer_than_two_nodes];  // also no <nd> at all
       return;
     }
@@ -193,6 +196,8 @@ class OsmReader {
       return;
     }
     PendingWay way;
+    way.id = id;
+    way.file_line = line;
     way.refs = std::move(refs);
     way.line.id = "osm:way/" + std::to_string(id);
     if (const std::string* width = find_tag(tags, "width")) {
@@ -239,6 +244,10 @@ class OsmReader {
         if (const NodePosition* node = find_node(ref)) {
           run.emplace_back(node->lon_e7 * 1e-7, node->lat_e7 * 1e-7);
         } else {
+          if (!options_.skip_bad_ways)
+            fail(way.file_line, "way " + std::to_string(way.id),
+                 "refers to node " + std::to_string(ref) +
+                     ", which is not in the file (an extract cut at its border? --skip-bad-lines drops the missing part)");
           ++result_.report.missing_node_refs;
           close_run();
         }

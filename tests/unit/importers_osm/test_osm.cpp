@@ -204,15 +204,21 @@ TEST(Osm, ClosedAreasDroppedClosedLoopsKept) {
 }
 
 TEST(Osm, WaysWithOneNodeDropped) {
+  // Degenerate but harmless, and real extracts have them: dropped and counted, not an error.
   const auto result = parse(osm(footway(1, {1}) + footway(2, {2, 2}) + footway(3, {}) + footway(4, {1, 2})));
   ASSERT_EQ(result.lines.size(), 1u);
   EXPECT_EQ(dropped(result, osm_drop::fewer_than_two_nodes), 3u);
 }
 
-TEST(Osm, MissingNodesCutTheWay) {
+TEST(Osm, MissingNodesAreAnErrorOrCutTheWayWhenSkipping) {
+  const std::string text = osm(footway(1, {1, 2, 99, 3, 4}) + footway(2, {1, 98, 3}));
+  EXPECT_NE(error_of(text).find("way 1: refers to node 99, which is not in the file"), std::string::npos)
+      << error_of(text);
   // 99 and 98 are not in the file (clipped extract): way 1 is cut into 1-2 and 3-4, way 2 keeps
   // no two consecutive nodes and is dropped.
-  const auto result = parse(osm(footway(1, {1, 2, 99, 3, 4}) + footway(2, {1, 98, 3})));
+  OsmOptions skip;
+  skip.skip_bad_ways = true;
+  const auto result = parse(text, skip);
   ASSERT_EQ(result.lines.size(), 2u);
   EXPECT_EQ(result.lines[0].id, "osm:way/1");
   EXPECT_EQ(result.lines[1].id, "osm:way/1");

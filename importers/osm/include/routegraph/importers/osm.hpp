@@ -48,6 +48,12 @@ struct OsmTagFilter {
 
 struct OsmOptions {
   OsmTagFilter filter = OsmTagFilter::pedestrian();
+  /// Ways that pass the filter but refer to nodes not in the file (an extract clipped at its
+  /// border: the graph would end there without saying so). false: an InputError naming the
+  /// way, its line and the node; true: such ways are cut where nodes are missing (dropped if no
+  /// two consecutive nodes remain) and counted in the report (`routegraph import
+  /// --skip-bad-lines`). Ways with fewer than 2 distinct nodes are always dropped and counted.
+  bool skip_bad_ways = false;
   /// Origin of the local frame; unset: the centre of the lat/lon bounding box of the nodes of
   /// the kept lines (alt 0).
   std::optional<model::GeoOrigin> origin;
@@ -86,7 +92,7 @@ struct OsmImport {
 /// Reads an OSM XML file. Throws InputError naming the file, line and element for unreadable
 /// files, malformed or truncated XML, a missing root <osm>, missing ids or coordinates, and
 /// lat/lon out of range ("node 123"); ContractError for an out-of-range requested origin.
-/// Ways that cannot become lines are dropped and counted, never an error.
+/// Ways filtered out or closed areas are dropped and counted; bad ways as skip_bad_ways says.
 OsmImport read_osm(const std::filesystem::path& path, const OsmOptions& options = {});
 
 /// The same for OSM XML text; `source` names it in errors.
