@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "routegraph/geo/local_frame.hpp"
 #include "routegraph/io/formats.hpp"
 #include "routegraph/validation/validate.hpp"
 
@@ -158,6 +159,17 @@ std::vector<std::string> split_commas(const std::string& text) {
     fields.push_back(text.substr(start, comma - start));
   fields.push_back(text.substr(start));
   return fields;
+}
+
+std::vector<double> parse_latlon(const std::string& text, const std::string& what, const std::string& form,
+                                 std::size_t extra) {
+  const auto fields = split_commas(text);
+  if (fields.size() < 2 || fields.size() > 2 + extra) throw UsageError(what + ": '" + text + "' is not " + form);
+  std::vector<double> values{parse_number(fields[0], what + " latitude"), parse_number(fields[1], what + " longitude")};
+  for (std::size_t i = 2; i < fields.size(); ++i) values.push_back(parse_number(fields[i], what));
+  if (!geo::is_valid_latlon(values[0], values[1]))
+    throw UsageError(what + ": latitude must be in [-90, 90] and longitude in [-180, 180], not '" + text + "'");
+  return values;
 }
 
 model::Vec2 parse_xy(const std::string& text, const std::string& what) {

@@ -103,6 +103,11 @@ double parse_positive(const std::string& text, const std::string& what);
 bool parse_bool(const std::string& text, const std::string& what);
 /// "X,Y" (metres) -> point; throws UsageError naming `what` otherwise.
 model::Vec2 parse_xy(const std::string& text, const std::string& what);
+/// "LAT,LON" in degrees, range-checked, then up to `extra` more numbers (what they mean is the
+/// caller's: an altitude, a yaw); `form` names the syntax in errors ("LAT,LON[,ALT]"). Returns
+/// lat, lon and the extras given. Throws UsageError naming `what` otherwise.
+std::vector<double> parse_latlon(const std::string& text, const std::string& what, const std::string& form,
+                                 std::size_t extra);
 /// Splits at commas, keeping empty fields.
 std::vector<std::string> split_commas(const std::string& text);
 

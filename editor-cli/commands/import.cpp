@@ -2,6 +2,7 @@
 // Builds a route graph from another kind of data: the kind (import_<family>.cpp) makes the
 // graph, this file validates, reports and writes it.
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -51,6 +52,9 @@ int run_import(const ImportOptions& options, const Context& context) {
   io::format_from_path(options.output);  // a wrong extension fails before the work
 
   Imported imported = kind->run(options.input, options.common, context);
+  // --name wins; a kind that names nothing gets the input's stem.
+  if (!options.common.graph_name.empty()) imported.graph.name = options.common.graph_name;
+  else if (imported.graph.name.empty()) imported.graph.name = std::filesystem::path(options.input).stem().string();
   const model::Graph& graph = imported.graph;
   const model::Topology topology(graph);
   const validation::Report validation = validation::validate(graph);

@@ -29,10 +29,8 @@ struct LinesState {
 
 std::optional<model::GeoOrigin> parse_origin(const std::string& text) {
   if (text.empty()) return std::nullopt;
-  const model::Vec2 latlon = parse_xy(text, "--origin (LAT,LON)");
-  if (std::abs(latlon.x()) > 90.0 || std::abs(latlon.y()) > 180.0)
-    throw UsageError("--origin '" + text + "': latitude must be in [-90, 90], longitude in [-180, 180]");
-  return model::GeoOrigin{latlon.x(), latlon.y(), 0.0};
+  const std::vector<double> v = parse_latlon(text, "--origin", "LAT,LON", 0);
+  return model::GeoOrigin{v[0], v[1], 0.0};
 }
 
 importers::SvgControlPoint parse_control(const std::string& text) {
@@ -51,13 +49,14 @@ Json counts_json(const std::map<std::string, std::size_t>& counts) {
 
 // The builder's part of every kind: graph, georeference, report entries.
 Imported build(std::vector<importers::SourceLine> lines, const std::optional<model::GeoOrigin>& origin,
-               const LinesState& state, const CommonOptions& common, const std::string& input, Json reader) {
+               const LinesState& state, const CommonOptions& common, Json reader) {
   importers::BuildOptions options = state.build;
   options.keep_largest_component = !state.keep_all_components;
   if (common.default_width_m) options.default_width_m = common.default_width_m;
   importers::BuildReport report;
-  Imported result{importers::build_graph(lines, options, &report), std::move(reader)};
-  result.graph.name = common.graph_name.empty() ? std::filesystem::path(input).stem().string() : common.graph_name;
+  Imported result;
+  result.graph = importers::build_graph(lines, options, &report);
+  result.report = std::move(reader);
   if (origin) {
     result.graph.origin = *origin;
     result.graph.georeferenced = true;
@@ -102,7 +101,7 @@ Imported run_osm(const LinesState& state, const std::string& input, const Common
               {"relations_skipped", r.relations_skipped},
               {"missing_node_refs", r.missing_node_refs},
               {"widths_ignored", r.widths_ignored}};
-  return build(std::move(osm.lines), osm.origin, state, common, input, std::move(reader));
+  return build(std::move(osm.lines), osm.origin, state, common, std::move(reader));
 }
 
 Imported run_geojson(const LinesState& state, const std::string& input, const CommonOptions& common, const Context&) {
@@ -116,7 +115,7 @@ Imported run_geojson(const LinesState& state, const std::string& input, const Co
   const importers::GeojsonLinesReport& r = geojson.report;
   Json reader{{"features", r.features}, {"lines", r.lines}, {"skipped", counts_json(r.skipped)},
               {"widths_ignored", r.widths_ignored}};
-  return build(std::move(geojson.lines), geojson.origin, state, common, input, std::move(reader));
+  return build(std::move(geojson.lines), geojson.origin, state, common, std::move(reader));
 }
 
 Imported run_svg(const LinesState& state, const std::string& input, const CommonOptions& common, const Context&) {
@@ -129,7 +128,7 @@ Imported run_svg(const LinesState& state, const std::string& input, const Common
   importers::SvgLines svg = importers::read_svg_lines(input, options);
   Json reader{{"lines", svg.lines.size()}, {"scale_m_per_unit", svg.scale_m_per_unit}, {"scale_from", svg.scale_from},
               {"rotation_deg", svg.rotation_deg}};
-  return build(std::move(svg.lines), svg.origin, state, common, input, std::move(reader));
+  return build(std::move(svg.lines), svg.origin, state, common, std::move(reader));
 }
 
 Imported run_indoorgml(const LinesState& state, const std::string& input, const CommonOptions& common,
@@ -140,7 +139,7 @@ Imported run_indoorgml(const LinesState& state, const std::string& input, const 
   importers::IndoorGmlLines gml = importers::read_indoorgml_lines(input, options);
   Json reader{{"states", gml.states}, {"transitions", gml.transitions}, {"merged_reverse", gml.merged_reverse},
               {"lines", gml.lines.size()}, {"level_heights_m", gml.level_heights}};
-  return build(std::move(gml.lines), gml.origin, state, common, input, std::move(reader));
+  return build(std::move(gml.lines), gml.origin, state, common, std::move(reader));
 }
 
 void add_build_options(CLI::App& sub, LinesState& s) {

@@ -24,15 +24,8 @@ struct MapOrigin {
 
 std::optional<MapOrigin> parse_map_origin(const std::string& text) {
   if (text.empty()) return std::nullopt;
-  const std::vector<std::string> parts = split_commas(text);
-  if (parts.size() != 2 && parts.size() != 3) throw UsageError("--origin '" + text + "': expected LAT,LON[,YAW_DEG]");
-  MapOrigin origin;
-  origin.geo.lat = parse_number(parts[0], "--origin latitude");
-  origin.geo.lon = parse_number(parts[1], "--origin longitude");
-  if (parts.size() == 3) origin.yaw_deg = parse_number(parts[2], "--origin yaw");
-  if (std::abs(origin.geo.lat) > 90.0 || std::abs(origin.geo.lon) > 180.0)
-    throw UsageError("--origin '" + text + "': latitude must be in [-90, 90], longitude in [-180, 180]");
-  return origin;
+  const std::vector<double> v = parse_latlon(text, "--origin", "LAT,LON[,YAW_DEG]", 1);
+  return MapOrigin{{v[0], v[1], 0.0}, v.size() == 3 ? v[2] : 0.0};
 }
 
 // With a yaw the positions turn into east-north axes, so that the local frame is ENU.
@@ -75,9 +68,9 @@ Imported run_occupancy(const OccupancyState& state, const std::string& input, co
   importers::OccupancyImport result = importers::import_occupancy(
       input, options, [&](std::string_view, double fraction) { progress.update(static_cast<std::size_t>(1000 * fraction)); });
   progress.finish();
-  Imported imported{std::move(result.graph)};
+  Imported imported;
+  imported.graph = std::move(result.graph);
   if (!common.svg.empty()) imported.overlays.push_back(free_space_overlay(result, origin));
-  imported.graph.name = common.graph_name.empty() ? std::filesystem::path(input).stem().string() : common.graph_name;
   if (origin) georeference(imported.graph, *origin);
   const auto& s = result.stats;
   const auto& q = result.quality;

@@ -22,7 +22,8 @@ Imported run_trajectory(const TrajectoryState& state, const std::string& input, 
   if (common.default_width_m) trajectory.default_width_m = *common.default_width_m;
   trajectory.graph_name = common.graph_name;
   importers::TrajectoryReport report;
-  Imported result{importers::graph_from_trajectory(drive, trajectory, &report)};
+  Imported result;
+  result.graph = importers::graph_from_trajectory(drive, trajectory, &report);
   result.report["corner_finder"] = state.corner_finder;
   result.report["merge_radius_m"] = importers::merge_radius(trajectory);
   result.report["samples"] = report.samples;

@@ -23,15 +23,8 @@ std::optional<double> metres_or_none(const std::string& value, const std::string
 // "LAT,LON[,ALT]" in degrees and metres; "" removes the origin.
 std::optional<model::GeoOrigin> parse_origin(const std::string& value) {
   if (value.empty()) return std::nullopt;
-  const auto fields = split_commas(value);
-  if (fields.size() < 2 || fields.size() > 3) throw UsageError("origin: '" + value + "' is not LAT,LON[,ALT]");
-  model::GeoOrigin origin;
-  origin.lat = parse_number(fields[0], "origin latitude");
-  origin.lon = parse_number(fields[1], "origin longitude");
-  if (fields.size() == 3) origin.alt = parse_number(fields[2], "origin altitude");
-  if (!geo::is_valid_latlon(origin.lat, origin.lon))
-    throw UsageError("origin: latitude must be in [-90, 90] and longitude in [-180, 180], not '" + value + "'");
-  return origin;
+  const std::vector<double> v = parse_latlon(value, "origin", "LAT,LON[,ALT]", 1);
+  return model::GeoOrigin{v[0], v[1], v.size() == 3 ? v[2] : 0.0};
 }
 
 std::string set_graph_property(model::Graph& graph, const std::string& property, const std::string& value) {

@@ -1,6 +1,8 @@
 #include "routegraph/localization/localizer.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "routegraph/error.hpp"
@@ -285,11 +287,16 @@ std::vector<Estimate> RouteLocalizer::alternatives(std::size_t k) const {
   if (k == 0 || committed_ < 2) return result;
   const std::vector<Weighted> places = place_hypotheses();
   std::vector<bool> taken(places.size(), false);
+  std::vector<double> headings(places.size(), std::numeric_limits<double>::quiet_NaN());  // once each
+  const auto heading_of = [&](std::size_t m) {
+    if (std::isnan(headings[m])) headings[m] = heading_at(places[m].estimate);
+    return headings[m];
+  };
   for (std::size_t i = 0; i < places.size() && result.size() < k; ++i) {
     if (taken[i]) continue;
     Estimate best = places[i].estimate;
     double confidence = 0.0;
-    const double best_heading = heading_at(best);
+    const double best_heading = heading_of(i);
     for (std::size_t m = i; m < places.size(); ++m) {
       const Estimate& other = places[m].estimate;
       if (taken[m] || best.offset_known != other.offset_known) continue;
@@ -297,7 +304,7 @@ std::vector<Estimate> RouteLocalizer::alternatives(std::size_t k) const {
         // One place: near in the plane and driven the same way, whichever corridor of a
         // junction's area it is counted on.
         if ((other.position - best.position).norm() > options_.same_place_m) continue;
-        if (angle_difference_deg(heading_at(other), best_heading) > kSameDirectionDeg) continue;
+        if (angle_difference_deg(heading_of(m), best_heading) > kSameDirectionDeg) continue;
       } else if (other.corridor != best.corridor) {
         continue;
       }
