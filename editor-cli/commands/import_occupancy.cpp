@@ -85,11 +85,13 @@ Imported run_occupancy(const OccupancyState& state, const std::string& input, co
   r["skeleton_edges"] = s.skeleton_edges;
   r["spurs_pruned"] = s.spurs_pruned;
   r["junctions_merged"] = s.junctions_merged;
+  r["widths_capped"] = s.widths_capped;
   r["corridor_lines"] = s.corridor_lines;
   r["quality"] = Json{{"free_share", q.free_share},
                       {"worst_free_share", q.worst_free_share},
                       {"worst_free_corridor", q.worst_free_corridor},
                       {"width_consistent_share", q.width_consistent_share},
+                      {"band_free_share", q.band_free_share},
                       {"components", q.components},
                       {"coverage", q.coverage},
                       {"passed", q.passed}};

@@ -4,6 +4,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <span>
 #include <utility>
 
 #include "internal.hpp"
@@ -142,15 +143,6 @@ std::vector<Chain> all_chains(const AxisGraph& graph) {
   return chains;
 }
 
-// Indices of points kept by Douglas-Peucker (first and last always kept). A span is also
-// split if its straight segment leaves free space (segment_free false).
-std::vector<std::size_t> douglas_peucker(const std::vector<Vec2>& points, double tolerance,
-                                         const SegmentTest& segment_free) {
-  return model::douglas_peucker(points, tolerance, [&](std::size_t first, std::size_t last) {
-    return !segment_free(points[first], points[last]);
-  });
-}
-
 // Length-weighted median of the clearance along points[first..last] (edge midpoints).
 double median_clearance(const std::vector<Vec2>& points, const std::vector<double>& clearance, std::size_t first,
                         std::size_t last) {
@@ -170,10 +162,24 @@ double median_clearance(const std::vector<Vec2>& points, const std::vector<doubl
   return weighted.empty() ? clearance[first] : weighted.back().first;
 }
 
+// The given percentile of the clearance sampled every `step` metres along the straight piece
+// a-b (both ends included): what the band around the line itself has room for.
+double line_clearance_percentile(const Vec2& a, const Vec2& b, double step, double percentile,
+                                 const ClearanceAt& line_clearance) {
+  const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+  std::vector<double> samples;
+  samples.reserve(static_cast<std::size_t>(steps) + 1);
+  for (int k = 0; k <= steps; ++k) samples.push_back(line_clearance(a + (b - a) * (double(k) / steps)));
+  const auto nth = samples.begin() + static_cast<std::ptrdiff_t>(std::floor(percentile * (samples.size() - 1)));
+  std::nth_element(samples.begin(), nth, samples.end());
+  return *nth;
+}
+
 }  // namespace
 
 std::vector<SourceLine> corridor_lines(const MedialAxis& axis, const OccupancyOptions& options,
-                                       const SegmentTest& segment_free, CorridorStats& stats) {
+                                       const SegmentTest& segment_free, const ClearanceAt& line_clearance,
+                                       double sample_step_m, CorridorStats& stats) {
   AxisGraph graph(axis);
   stats.spurs_pruned = prune_spurs(graph, options.prune_factor);
   const std::vector<Chain> chains = all_chains(graph);
@@ -203,6 +209,10 @@ std::vector<SourceLine> corridor_lines(const MedialAxis& axis, const OccupancyOp
     return best == graph.size() ? v : best;
   };
 
+  const bool capping = line_clearance && options.band_clearance_percentile < 1.0;
+  auto line_room = [&](const Vec2& a, const Vec2& b) {
+    return line_clearance_percentile(a, b, sample_step_m, options.band_clearance_percentile, line_clearance);
+  };
   std::vector<SourceLine> lines;
   for (std::size_t k = 0; k < chains.size(); ++k) {
     const Chain& chain = chains[k];
@@ -216,18 +226,28 @@ std::vector<SourceLine> corridor_lines(const MedialAxis& axis, const OccupancyOp
       points.push_back(graph.position(v));
       clearance.push_back(graph.clearance(v));
     }
+    // Douglas-Peucker over points[begin..end]; a span is also split where its straight
+    // segment would leave free space.
+    auto straighten = [&](std::size_t begin, std::size_t end) {
+      const std::span<const Vec2> part(points.data() + begin, end - begin + 1);
+      std::vector<std::size_t> kept_part =
+          model::douglas_peucker(part, options.straighten_tolerance_m, [&](std::size_t first, std::size_t last) {
+            return !segment_free(points[begin + first], points[begin + last]);
+          });
+      for (std::size_t& i : kept_part) i += begin;
+      return kept_part;
+    };
     // A loop (first == last) is split at its farthest point so that DP sees two open halves.
     std::vector<std::size_t> kept;
     if ((points.front() - points.back()).norm() < 1e-9 && points.size() > 2) {
       std::size_t far = 1;
       for (std::size_t i = 1; i + 1 < points.size(); ++i)
         if ((points[i] - points.front()).norm() > (points[far] - points.front()).norm()) far = i;
-      const std::vector<Vec2> first_half(points.begin(), points.begin() + far + 1), second_half(points.begin() + far, points.end());
-      kept = douglas_peucker(first_half, options.straighten_tolerance_m, segment_free);
-      for (std::size_t i : douglas_peucker(second_half, options.straighten_tolerance_m, segment_free))
-        if (i > 0) kept.push_back(i + far);
+      kept = straighten(0, far);
+      for (std::size_t i : straighten(far, points.size() - 1))
+        if (i > far) kept.push_back(i);
     } else {
-      kept = douglas_peucker(points, options.straighten_tolerance_m, segment_free);
+      kept = straighten(0, points.size() - 1);
     }
     for (std::size_t p = 0; p + 1 < kept.size(); ++p) {
       const Vec2 a = points[kept[p]], b = points[kept[p + 1]];
@@ -235,7 +255,16 @@ std::vector<SourceLine> corridor_lines(const MedialAxis& axis, const OccupancyOp
       SourceLine line;
       line.points = {a, b};
       line.id = "skeleton:chain" + std::to_string(k) + "/" + std::to_string(p);
-      line.width = 2.0 * median_clearance(points, clearance, kept[p], kept[p + 1]);
+      const double skeleton = median_clearance(points, clearance, kept[p], kept[p + 1]);
+      double half_width = skeleton;
+      if (capping) {
+        const double along_line = line_room(a, b);
+        if (along_line < skeleton) {
+          half_width = std::max(along_line, options.min_width_m / 2.0);
+          ++stats.widths_capped;
+        }
+      }
+      line.width = 2.0 * half_width;
       lines.push_back(std::move(line));
     }
   }

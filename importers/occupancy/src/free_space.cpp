@@ -98,6 +98,13 @@ bool FreeGrid::is_free_at(const model::Vec2& grid_m) const {
   return is_free(static_cast<int>(c), static_cast<int>(r));
 }
 
+double clearance_at(const FreeGrid& grid, const std::vector<float>& clearance, const model::Vec2& grid_m) {
+  if (!grid.is_free_at(grid_m)) return 0.0;
+  const int c = static_cast<int>(std::floor(grid_m.x() / grid.resolution_m));
+  const int r = static_cast<int>(std::floor(grid_m.y() / grid.resolution_m));
+  return clearance[static_cast<std::size_t>(r) * grid.width + c];
+}
+
 FreeGrid free_grid(const OccupancyMap& map) {
   FreeGrid grid{map.width, map.height, map.resolution_m, std::vector<std::uint8_t>(map.cells.size())};
   for (std::size_t i = 0; i < map.cells.size(); ++i) grid.free[i] = map.cells[i] == Cell::free ? 1 : 0;

@@ -56,14 +56,27 @@ std::vector<TracedRing> trace_rings(const FreeGrid& grid);
 /// Whether the straight segment between two points (grid metres) stays in free space.
 using SegmentTest = std::function<bool(const model::Vec2&, const model::Vec2&)>;
 
+/// Clearance (metres) of the free space the skeleton was made from at a point (grid metres);
+/// 0 on walls.
+using ClearanceAt = std::function<double(const model::Vec2&)>;
+
 /// Medial-axis graph -> straight corridor lines (grid metres) with width = 2 x clearance:
 /// spur pruning, junction-cluster merging, Douglas-Peucker straightening (a straight piece
-/// is split further where it would leave free space).
+/// is split further where it would leave free space). A piece's width is 2 x the median
+/// skeleton clearance it straightens, capped at 2 x the band_clearance_percentile of the
+/// clearance sampled along the straight piece itself (line_clearance), so that the band
+/// stays in free space where the line runs off-centre or past a narrowing (sampled every
+/// sample_step_m; never below min_width_m). line_clearance may be empty: no cap.
 struct CorridorStats {
   std::size_t spurs_pruned = 0, junctions_merged = 0;
+  std::size_t widths_capped = 0;  ///< pieces whose width the line's own clearance lowered
 };
 std::vector<SourceLine> corridor_lines(const geometry::MedialAxis& axis, const OccupancyOptions& options,
-                                       const SegmentTest& segment_free, CorridorStats& stats);
+                                       const SegmentTest& segment_free, const ClearanceAt& line_clearance,
+                                       double sample_step_m, CorridorStats& stats);
+
+/// Clearance at a point (grid metres) from a clearance field: the value of the cell under it.
+double clearance_at(const FreeGrid& grid, const std::vector<float>& clearance, const model::Vec2& grid_m);
 
 /// The quality report of a graph (map frame) against the cleaned grid and its clearance.
 QualityReport assess_quality(const model::Graph& graph, const OccupancyMap& map, const FreeGrid& cleaned,

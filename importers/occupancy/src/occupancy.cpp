@@ -28,6 +28,8 @@ void check_options(const OccupancyOptions& o) {
   non_negative(o.straighten_tolerance_m, "straighten_tolerance_m");
   non_negative(o.coverage_radius_m, "coverage_radius_m");
   non_negative(o.corridor_max_width_m, "corridor_max_width_m");
+  if (!(o.band_clearance_percentile >= 0.0 && o.band_clearance_percentile <= 1.0))
+    throw ContractError("import_occupancy: band_clearance_percentile must be in [0, 1]");
   if (!(o.quality_sample_step_m > 0.0) || !std::isfinite(o.quality_sample_step_m))
     throw ContractError("import_occupancy: quality_sample_step_m must be finite and > 0");
 }
@@ -110,9 +112,15 @@ OccupancyImport import_occupancy(const OccupancyMap& map, const OccupancyOptions
       if (!grid.is_free_at(a + (b - a) * (steps ? double(k) / steps : 0.0))) return false;
     return true;
   };
-  result.corridor_lines = corridor_lines(axis, options, segment_free, corridor_stats);
+  // The clearance of the eroded space: the cleaned map's minus the robot radius.
+  const auto line_clearance = [&](const model::Vec2& p) {
+    return std::max(0.0, clearance_at(cleaned, clearance, p) - options.robot_radius_m);
+  };
+  result.corridor_lines =
+      corridor_lines(axis, options, segment_free, line_clearance, 0.5 * map.resolution_m, corridor_stats);
   stats.spurs_pruned = corridor_stats.spurs_pruned;
   stats.junctions_merged = corridor_stats.junctions_merged;
+  stats.widths_capped = corridor_stats.widths_capped;
   stats.corridor_lines = result.corridor_lines.size();
   if (result.corridor_lines.empty())
     throw InputError(map.source, "no corridor found: no passage is at least min_width_m wide");

@@ -110,7 +110,7 @@ QualityReport assess_quality(const model::Graph& graph, const OccupancyMap& map,
                              const std::vector<float>& clearance, const OccupancyOptions& options) {
   QualityReport report;
   const double res = cleaned.resolution_m;
-  double total_length = 0.0, free_length = 0.0, consistent_length = 0.0;
+  double total_length = 0.0, free_length = 0.0, consistent_length = 0.0, band_length = 0.0;
   report.worst_free_share = 1.0;
   std::vector<std::vector<Vec2>> grid_polylines;
   for (const model::Corridor& corridor : graph.corridors) {
@@ -118,11 +118,15 @@ QualityReport assess_quality(const model::Graph& graph, const OccupancyMap& map,
     for (Vec2& p : polyline) p = to_grid(map, p);
     const double length = model::polyline_length(polyline);
     const std::vector<Vec2> samples = samples_along(polyline, options.quality_sample_step_m);
-    std::size_t free_samples = 0;
-    std::vector<float> sampled;
+    std::size_t free_samples = 0, band_samples = 0;
+    std::vector<float> sampled;   // largest clearance near each sample: the passage
+    std::vector<double> at_line;  // clearance at each sample: the room of the line itself
+    const double half_width = corridor.width ? *corridor.width / 2.0 : 0.0;
     for (const Vec2& p : samples) {
       const bool free = cleaned.is_free_at(p);
       free_samples += free;
+      at_line.push_back(clearance_at(cleaned, clearance, p));
+      band_samples += free && at_line.back() >= half_width - res;
       sampled.push_back(free ? largest_clearance_near(cleaned, clearance, p, options.straighten_tolerance_m) : 0.0f);
     }
     const double share = samples.empty() ? 0.0 : double(free_samples) / samples.size();
@@ -131,15 +135,27 @@ QualityReport assess_quality(const model::Graph& graph, const OccupancyMap& map,
       report.worst_free_corridor = corridor.id;
     }
     std::nth_element(sampled.begin(), sampled.begin() + sampled.size() / 2, sampled.end());
-    const double median = sampled.empty() ? 0.0 : sampled[sampled.size() / 2];
-    if (corridor.width && std::abs(*corridor.width - 2.0 * median) <= std::max(0.25 * *corridor.width, 4.0 * res))
-      consistent_length += length;
+    const double passage = sampled.empty() ? 0.0 : sampled[sampled.size() / 2];
+    double room = passage;
+    if (!at_line.empty()) {
+      const auto nth = at_line.begin() + static_cast<std::ptrdiff_t>(
+                                             std::floor(options.band_clearance_percentile * (at_line.size() - 1)));
+      std::nth_element(at_line.begin(), nth, at_line.end());
+      room = std::min(passage, *nth);
+    }
+    if (corridor.width) {
+      const double tolerance = std::max(0.25 * *corridor.width, 4.0 * res);
+      if (*corridor.width <= 2.0 * passage + tolerance && *corridor.width >= 2.0 * room - tolerance)
+        consistent_length += length;
+    }
     total_length += length;
     free_length += share * length;
+    if (!samples.empty()) band_length += length * double(band_samples) / samples.size();
     grid_polylines.push_back(std::move(polyline));
   }
   report.free_share = total_length > 0 ? free_length / total_length : 0.0;
   report.width_consistent_share = total_length > 0 ? consistent_length / total_length : 0.0;
+  report.band_free_share = total_length > 0 ? band_length / total_length : 0.0;
   if (graph.corridors.empty()) report.worst_free_share = 0.0;
 
   std::unordered_map<std::string, std::size_t> node_index;
@@ -156,15 +172,6 @@ QualityReport assess_quality(const model::Graph& graph, const OccupancyMap& map,
   const auto near = near_corridors(cleaned, grid_polylines, options.coverage_radius_m);
   std::size_t covered = 0;
   for (std::size_t cell : ridge) covered += near[cell];
-  if (getenv("OCC_DEBUG")) {
-    FILE* f = fopen("/tmp/occ/ridge.ppm", "wb");
-    fprintf(f, "P6 %d %d 255\n", cleaned.width, cleaned.height);
-    std::vector<unsigned char> img(cleaned.free.size() * 3);
-    for (size_t i = 0; i < cleaned.free.size(); ++i) { unsigned char v = cleaned.free[i] ? 230 : 60; if (near[i] && cleaned.free[i]) v = 200; img[3*i]=img[3*i+1]=img[3*i+2]=v; }
-    for (size_t cell : ridge) { img[3*cell] = near[cell] ? 0 : 255; img[3*cell+1] = near[cell] ? 160 : 0; img[3*cell+2] = 0; }
-    for (int r = cleaned.height - 1; r >= 0; --r) fwrite(&img[3 * size_t(r) * cleaned.width], 1, 3 * cleaned.width, f);
-    fclose(f);
-  }
   report.corridor_like_cells = ridge.size();
   report.coverage = ridge.empty() ? 0.0 : double(covered) / ridge.size();
   report.passed = report.worst_free_share >= 0.99 && report.connected;

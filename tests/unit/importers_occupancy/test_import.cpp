@@ -82,7 +82,13 @@ TEST(OccupancyImport, RingAroundABlockIsALoop) {
   EXPECT_GE(result.graph.nodes.size(), 4u);
   EXPECT_EQ(result.graph.corridors.size(), result.graph.nodes.size());  // one cycle
   for (const auto& [id, degree] : degrees(result.graph)) EXPECT_EQ(degree, 2) << id;
-  for (const auto& corridor : result.graph.corridors) EXPECT_NEAR(*corridor.width, 3.0, 0.3) << corridor.id;
+  // 3.05 m of free space; the straight pieces cut the (simplified) corners by up to 0.3 m, so
+  // the capped widths are what the band has room for: at most the ring's width.
+  for (const auto& corridor : result.graph.corridors) {
+    EXPECT_LE(*corridor.width, 3.1) << corridor.id;
+    EXPECT_GE(*corridor.width, 2.3) << corridor.id;
+  }
+  EXPECT_GE(result.quality.band_free_share, 0.99);
   expect_quality(result);
 }
 
@@ -117,6 +123,29 @@ TEST(OccupancyImport, RobotRadiusNarrowsWidthsAndSpeckleIsIgnored) {
   EXPECT_GT(eroded.stats.eroded_cells, 0u);
 }
 
+TEST(OccupancyImport, WidthIsCappedWhereTheBandWouldLeaveFreeSpace) {
+  // A 3 m corridor pinched to 1.5 m for 4 m of its 26 m: one straight skeleton chain whose
+  // median clearance is 1.5 m. Its band must not cross the pinch's walls.
+  MapWriter writer(30, 10);
+  writer.carve(2, 3.5, 28, 6.5).carve(13, 3.4, 17, 4.25, 0).carve(13, 5.75, 17, 6.6, 0);
+  const auto yaml = writer.write("pinch");
+  const OccupancyImport capped = import_occupancy(yaml);
+  ASSERT_EQ(capped.graph.corridors.size(), 1u);
+  ASSERT_TRUE(capped.graph.corridors[0].width);
+  EXPECT_NEAR(*capped.graph.corridors[0].width, 1.5, 0.15);
+  EXPECT_EQ(capped.stats.widths_capped, 1u);
+  EXPECT_GE(capped.quality.band_free_share, 0.99);
+  EXPECT_GE(capped.quality.worst_free_share, 0.99);
+  // Without the cap (the median of the skeleton alone) the band is twice the pinch.
+  OccupancyOptions uncapped;
+  uncapped.band_clearance_percentile = 1.0;
+  const OccupancyImport median = import_occupancy(yaml, uncapped);
+  ASSERT_EQ(median.graph.corridors.size(), 1u);
+  EXPECT_NEAR(*median.graph.corridors[0].width, 3.0, 0.25);
+  EXPECT_EQ(median.stats.widths_capped, 0u);
+  EXPECT_LT(median.quality.band_free_share, 0.9);
+}
+
 TEST(OccupancyImport, TooNarrowAndBadOptions) {
   const auto yaml = MapWriter(10, 10).carve(2, 4.8, 8, 5.2).write("narrow");  // 0.4 m gap
   EXPECT_THROW(import_occupancy(yaml), InputError);
@@ -125,6 +154,9 @@ TEST(OccupancyImport, TooNarrowAndBadOptions) {
   EXPECT_THROW(import_occupancy(yaml, bad), ContractError);
   bad = {};
   bad.quality_sample_step_m = 0;
+  EXPECT_THROW(import_occupancy(yaml, bad), ContractError);
+  bad = {};
+  bad.band_clearance_percentile = 1.5;
   EXPECT_THROW(import_occupancy(yaml, bad), ContractError);
 }
 
@@ -150,13 +182,14 @@ void import_real(const RealMap& expected) {
             << " merged " << s.junctions_merged << " lines " << s.corridor_lines << "\n  graph " << result.graph.nodes.size()
             << " nodes " << result.graph.corridors.size() << " corridors " << length << " m; free " << q.free_share
             << " worst " << q.worst_free_share << " (" << q.worst_free_corridor << ") widths " << q.width_consistent_share
-            << " components " << q.components << " coverage " << q.coverage << " of " << q.corridor_like_cells << "\n";
+            << " band " << q.band_free_share << " capped " << s.widths_capped << " components " << q.components << " coverage " << q.coverage << " of " << q.corridor_like_cells << "\n";
   EXPECT_GE(result.graph.nodes.size(), expected.min_nodes);
   EXPECT_LE(result.graph.nodes.size(), expected.max_nodes);
   EXPECT_GE(q.worst_free_share, 0.99) << q.worst_free_corridor;
   EXPECT_TRUE(q.connected);
   EXPECT_GE(q.width_consistent_share, 0.9);
   EXPECT_GE(q.free_share, 0.999);
+  EXPECT_GE(q.band_free_share, 0.95);  // the width cap: 0.98 (gdc-2), 0.99 (intel); 0.32 / 0.50 without
   EXPECT_GE(result.graph.corridors.size(), result.graph.nodes.size());  // loops around obstacles
   EXPECT_GE(length, expected.min_length_m);
   EXPECT_GE(q.coverage, expected.min_coverage);
@@ -164,7 +197,7 @@ void import_real(const RealMap& expected) {
 }
 
 // Measured (this importer, defaults): gdc-2 145 nodes, 170 corridors, 537 m, coverage 0.92;
-// intel 349 nodes, 415 corridors, 841 m, coverage 0.76 (cluttered rooms).
+// intel 348 nodes, 414 corridors, 841 m, coverage 0.76 (cluttered rooms).
 TEST(OccupancyImport, GatesDellComplexFloor2) { import_real({"gdc-2.yaml", 80, 300, 450.0, 0.85}); }
 TEST(OccupancyImport, IntelResearchLab) { import_real({"intel.yaml", 200, 600, 700.0, 0.7}); }
 

@@ -86,6 +86,13 @@ struct OccupancyOptions {
   double junction_merge_factor = 1.0;
   /// Douglas-Peucker tolerance for straightening medial-axis chains into straight corridors.
   double straighten_tolerance_m = 0.3;
+  /// Width cap, in [0, 1]: a straight piece's width (2 x the median skeleton clearance) is
+  /// capped at 2 x this percentile of the clearance sampled every half cell along the piece
+  /// itself, so that its band stays in free space where the line runs off the skeleton (halls,
+  /// gentle bends) or past a narrowing; never below min_width_m. 0.1 lets a tenth of the
+  /// line's length (door frames, a pillar) be narrower than the band; 0 = the narrowest point,
+  /// 1 = no cap.
+  double band_clearance_percentile = 0.1;
   /// Topology builder settings for the corridor lines (see skeleton_build_options).
   BuildOptions build = skeleton_build_options();
   /// Quality report: sampling step along corridors and the coverage radius.
@@ -115,11 +122,18 @@ struct QualityReport {
   double free_share = 0.0;
   double worst_free_share = 0.0;
   std::string worst_free_corridor;
-  /// A corridor's width is consistent if |width - 2 x median clearance sampled along it| <=
-  /// max(25 % of the width, 4 cells), where the clearance at a sample is the largest within
-  /// straighten_tolerance_m of it (the line may lie that far off the skeleton it straightens).
-  /// Length-weighted share of consistent corridors.
+  /// A corridor's width w is consistent if 2 x room - tol <= w <= 2 x passage + tol, tol =
+  /// max(25 % of w, 4 cells): passage = the median of the clearance sampled along it, the
+  /// clearance at a sample being the largest within straighten_tolerance_m of it (the
+  /// skeleton the line straightens may lie that far off: not wider than the passage); room =
+  /// the band_clearance_percentile of the clearance at the samples themselves (not narrower
+  /// than the band the line has room for; see the width cap). Length-weighted share of
+  /// consistent corridors.
   double width_consistent_share = 0.0;
+  /// Band in free space: length-weighted share of corridor samples at which the clearance
+  /// (of the cleaned map) is at least half the corridor's width minus one cell, i.e. the
+  /// cross-section of the band drawn around the corridor line lies in free space there.
+  double band_free_share = 0.0;
   /// Weakly connected components of the graph; connected = (components == 1).
   std::size_t components = 0;
   bool connected = false;
@@ -144,6 +158,7 @@ struct OccupancyStats {
   std::size_t rings = 0, ring_vertices_traced = 0, ring_vertices_simplified = 0;
   std::size_t skeleton_vertices = 0, skeleton_edges = 0;  ///< medial axis as computed
   std::size_t spurs_pruned = 0, junctions_merged = 0;
+  std::size_t widths_capped = 0;             ///< pieces whose width band_clearance_percentile lowered
   std::size_t corridor_lines = 0;            ///< SourceLines given to build_graph
   BuildReport build;                         ///< what build_graph did
 };
