@@ -219,6 +219,7 @@ class ShapeReader {
       shape.line = element.GetLineNum();
       shape.points = std::move(outline.points);
       shape.closed = outline.closed;
+      shape.unit_scale = std::sqrt(std::abs(to_root.a * to_root.d - to_root.b * to_root.c));
       shape.attributes = attributes_of(element);
       shape.inherited = inherited;
       shape.title = title;

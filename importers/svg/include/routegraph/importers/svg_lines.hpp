@@ -2,11 +2,7 @@
 // SVG centre-line reader: each drawn shape of an SVG (svg_shapes.hpp) becomes one SourceLine
 // in metres of the local frame, ready for build_graph (polylines.hpp).
 //
-// Frame: local x = s * svg_x, local y = -s * svg_y (SVG y points down, local y north), with s
-// metres per root user unit; SVG (0, 0) is the local origin. With two control points the
-// drawing is instead placed by the similarity transform (rotation, uniform scale,
-// translation of the y-flipped drawing) that maps them onto their geodetic positions, in the
-// ENU frame (routegraph::geo::LocalFrame) tangent at the first control point.
+// Frame and scale: svg_placement.hpp (local = s * (x, -y), or by two control points).
 //
 // Per shape (own attribute first, else the nearest enclosing <g> that has it):
 //   id        "svg:<tag>#<id>", or "svg:<tag>#<index>" without an id attribute; subpaths after
@@ -23,17 +19,11 @@
 #include <vector>
 
 #include "routegraph/importers/polylines.hpp"
+#include "routegraph/importers/svg_placement.hpp"
 #include "routegraph/importers/svg_shapes.hpp"
 #include "routegraph/model/graph.hpp"
 
 namespace routegraph::importers {
-
-/// A drawing point with its known geodetic position.
-struct SvgControlPoint {
-  model::Vec2 svg{0.0, 0.0};  ///< root user units (as SvgShape::points)
-  double lat = 0.0;           ///< degrees, WGS84
-  double lon = 0.0;           ///< degrees, WGS84
-};
 
 struct SvgLineOptions {
   /// Metres per root user unit (> 0). Unset: taken from the shapes carrying data-length-m

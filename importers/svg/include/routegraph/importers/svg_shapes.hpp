@@ -35,6 +35,8 @@ struct SvgShape {
   int line = 0;                     ///< line of the element in the file
   std::vector<model::Vec2> points;  ///< root user units, x right, y down; the closing point is not repeated
   bool closed = false;              ///< outline returns to its first point (polygon, rect, path with Z)
+  double unit_scale = 1.0;          ///< sqrt |det| of the element -> root transform: root units per
+                                    ///< element unit, for lengths such as stroke-width (> 0 unless degenerate)
   std::map<std::string, std::string> attributes;  ///< the element's own attributes
   std::map<std::string, std::string> inherited;   ///< attributes of enclosing <g>/<svg>, innermost wins
   std::optional<std::string> title; ///< text of the element's own <title> child
