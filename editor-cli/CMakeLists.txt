@@ -9,5 +9,6 @@ target_link_libraries(routegraph PRIVATE routegraph::io routegraph::validation r
                       routegraph::localization routegraph::simulation routegraph::drives routegraph::evaluation
                       routegraph::importers_trajectory routegraph::importers_polylines routegraph::importers_osm
                       routegraph::importers_geojson routegraph::importers_svg routegraph::importers_indoorgml routegraph::importers_occupancy
+                      routegraph::importers_walls
                       routegraph::model CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS routegraph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

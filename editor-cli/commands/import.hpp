@@ -19,7 +19,7 @@ namespace routegraph::cli::import {
 struct CommonOptions {
   std::optional<double> default_width_m;  ///< --default-width: metres, for corridors without one
   std::string graph_name;                 ///< --name: Graph::name (default: the input's file name)
-  std::string origin;                     ///< --origin: LAT,LON (osm, geojson), LAT,LON[,YAW_DEG] (occupancy)
+  std::string origin;                     ///< --origin: LAT,LON (osm, geojson), LAT,LON[,YAW_DEG] (occupancy, walls)
   std::string svg;                        ///< --svg: also draw the result (written by import.cpp)
   bool skip_bad_lines = false;            ///< --skip-bad-lines (line-based inputs)
 };
@@ -46,7 +46,8 @@ struct Kind {
 std::vector<Kind> trajectory_kinds();
 /// osm, geojson, svg, indoorgml: readers and the topology builder (import_lines.cpp).
 std::vector<Kind> line_kinds();
-/// occupancy: ROS occupancy grids through the medial axis (import_occupancy.cpp).
+/// occupancy: ROS occupancy grids through the medial axis; walls: SVG wall plans rasterised
+/// into such a grid (import_occupancy.cpp).
 std::vector<Kind> occupancy_kinds();
 
 }  // namespace routegraph::cli::import

@@ -1,18 +1,23 @@
 // `routegraph import occupancy MAP.yaml`: a ROS map_server occupancy grid -> free-space polygons
-// -> medial axis -> straight corridors with widths (importers/occupancy). --svg draws the
-// graph over the free space; --origin geo-references the map frame.
+// -> medial axis -> straight corridors with widths (importers/occupancy); `routegraph import
+// walls PLAN.svg`: an SVG wall plan rasterised into such a grid (importers/walls), then the
+// same. Both share the occupancy options and the report. --svg draws the graph over the free
+// space; --origin geo-references the map (plan) frame.
 #include <cmath>
 #include <numbers>
 
 #include "commands/import.hpp"
 #include "progress.hpp"
 #include "routegraph/importers/occupancy.hpp"
+#include "routegraph/importers/walls.hpp"
 
 namespace routegraph::cli::import {
 namespace {
 
 struct OccupancyState {
   importers::OccupancyOptions options;
+  importers::WallPlanOptions plan;  // walls: resolution and wall thickness
+  CLI::App* sub = nullptr;          // walls reads the svg kind's --scale and --flatten from it
 };
 
 // LAT,LON[,YAW_DEG]: the map frame's (0, 0) and the heading of its x axis (degrees
@@ -59,15 +64,16 @@ io::SvgOverlay free_space_overlay(const importers::OccupancyImport& result, cons
   return walls;
 }
 
-Imported run_occupancy(const OccupancyState& state, const std::string& input, const CommonOptions& common,
-                       const Context& context) {
-  const std::optional<MapOrigin> origin = parse_map_origin(common.origin);  // usage errors first
+importers::OccupancyOptions occupancy_options(const OccupancyState& state, const CommonOptions& common) {
   importers::OccupancyOptions options = state.options;
   if (common.default_width_m) options.build.default_width_m = common.default_width_m;
-  Progress progress(context.quiet, "importing " + input, 1000);
-  importers::OccupancyImport result = importers::import_occupancy(
-      input, options, [&](std::string_view, double fraction) { progress.update(static_cast<std::size_t>(1000 * fraction)); });
-  progress.finish();
+  return options;
+}
+
+// The graph, the --svg overlay and the report entries of an occupancy import (after `r`'s
+// reader entries).
+Imported finish(importers::OccupancyImport&& result, const std::optional<MapOrigin>& origin, const CommonOptions& common,
+                const Context& context, Json reader = Json::object()) {
   Imported imported;
   imported.graph = std::move(result.graph);
   if (!common.svg.empty()) imported.overlays.push_back(free_space_overlay(result, origin));
@@ -75,6 +81,7 @@ Imported run_occupancy(const OccupancyState& state, const std::string& input, co
   const auto& s = result.stats;
   const auto& q = result.quality;
   Json& r = imported.report;
+  r = std::move(reader);
   r["free_cells"] = s.free_cells;
   r["occupied_cells"] = s.occupied_cells;
   r["unknown_cells"] = s.unknown_cells;
@@ -100,11 +107,53 @@ Imported run_occupancy(const OccupancyState& state, const std::string& input, co
   return imported;
 }
 
+Imported run_occupancy(const OccupancyState& state, const std::string& input, const CommonOptions& common,
+                       const Context& context) {
+  const std::optional<MapOrigin> origin = parse_map_origin(common.origin);  // usage errors first
+  Progress progress(context.quiet, "importing " + input, 1000);
+  importers::OccupancyImport result =
+      importers::import_occupancy(input, occupancy_options(state, common), [&](std::string_view, double fraction) {
+        progress.update(static_cast<std::size_t>(1000 * fraction));
+      });
+  progress.finish();
+  return finish(std::move(result), origin, common, context);
+}
+
+// The svg kind's option of that name, if given (walls shares --scale and --flatten with it).
+std::optional<double> shared_number(const OccupancyState& state, const char* name) {
+  const CLI::Option* option = state.sub ? state.sub->get_option_no_throw(name) : nullptr;
+  if (!option || option->count() == 0) return std::nullopt;
+  return option->as<double>();
+}
+
+Imported run_walls(const OccupancyState& state, const std::string& input, const CommonOptions& common,
+                   const Context& context) {
+  const std::optional<MapOrigin> origin = parse_map_origin(common.origin);
+  if (const CLI::Option* control = state.sub ? state.sub->get_option_no_throw("--control") : nullptr; control && control->count())
+    throw UsageError("--control is for the svg kind; geo-reference a wall plan with --origin LAT,LON[,YAW_DEG]");
+  importers::WallPlanOptions plan = state.plan;
+  plan.scale_m_per_unit = shared_number(state, "--scale");
+  if (const auto flatten = shared_number(state, "--flatten")) plan.read.flatten_tolerance = *flatten;
+  Progress progress(context.quiet, "importing " + input, 1000);
+  importers::WallsImport result = importers::import_walls(
+      input, plan, occupancy_options(state, common),
+      [&](std::string_view, double fraction) { progress.update(static_cast<std::size_t>(1000 * fraction)); });
+  progress.finish();
+  const importers::WallPlanReport& p = result.plan;
+  Json reader{{"scale_m_per_unit", p.scale_m_per_unit}, {"scale_from", p.scale_from},
+              {"boundary", p.boundary},                 {"boundary_from", p.boundary_from},
+              {"boundaries", p.boundaries},             {"walls", p.walls},
+              {"obstacles", p.obstacles},               {"ignored", p.ignored},
+              {"plan_width_m", p.width_m},              {"plan_height_m", p.height_m},
+              {"resolution_m", plan.resolution_m}};
+  return finish(std::move(result.occupancy), origin, common, context, std::move(reader));
+}
+
 }  // namespace
 
 std::vector<Kind> occupancy_kinds() {
   auto state = std::make_shared<OccupancyState>();
-  Kind kind;
+  Kind kind, walls;
   kind.name = "occupancy";
   kind.what = "a ROS map_server occupancy grid (YAML + PGM): skeleton of the free space -> corridors with widths";
   kind.add_options = [state](CLI::App& sub) {
@@ -128,7 +177,24 @@ std::vector<Kind> occupancy_kinds() {
   kind.run = [state](const std::string& input, const CommonOptions& common, const Context& context) {
     return run_occupancy(*state, input, common, context);
   };
-  return {kind};
+  walls.name = "walls";
+  walls.what = "an SVG wall plan (walls, boundary, obstacles; doors are gaps): rasterised, then as occupancy";
+  walls.add_options = [state](CLI::App& sub) {
+    state->sub = &sub;
+    auto* g = sub.add_option_group("walls", "options of the walls kind (importers/walls/README.md); also --scale, "
+                                            "--flatten and the occupancy options");
+    g->add_option("--resolution", state->plan.resolution_m, "metres per raster cell (default 0.05)")
+        ->check(CLI::PositiveNumber);
+    g->add_option("--wall-thickness", state->plan.default_wall_thickness_m,
+                  "metres: walls without stroke-width (default 0.1)")
+        ->check(CLI::NonNegativeNumber);
+    if (CLI::Option* scale = sub.get_option_no_throw("--scale"))
+      scale->description("svg, walls: metres per user unit of the root <svg> (after transforms and viewBox)");
+  };
+  walls.run = [state](const std::string& input, const CommonOptions& common, const Context& context) {
+    return run_walls(*state, input, common, context);
+  };
+  return {kind, walls};
 }
 
 }  // namespace routegraph::cli::import

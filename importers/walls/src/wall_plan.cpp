@@ -301,7 +301,7 @@ WallPlanRaster rasterize_wall_plan(const SvgDrawing& drawing, const std::string&
     if (element.role == Role::ignore) continue;
     const bool is_boundary = std::find(boundaries.begin(), boundaries.end(), &element) != boundaries.end();
     report.boundaries += is_boundary;
-    report.walls += !is_boundary && element.thickness_m > 0;
+    report.walls += !is_boundary && !element.filled && element.thickness_m > 0;
     report.obstacles += element.filled;
   }
 

@@ -48,9 +48,10 @@ struct WallPlanOptions {
 
 /// What the plan reader found, for the import report.
 struct WallPlanReport {
-  std::string boundary;             ///< "tag#id" of the (first) boundary, "marked" or "largest closed shape"
+  std::string boundary;             ///< "tag#id" of the (first) boundary
   std::string boundary_from;        ///< "data-role", "largest closed shape"
-  std::size_t boundaries = 0, walls = 0, obstacles = 0, ignored = 0;  ///< shape elements by role
+  /// Shape elements: boundaries, stroked walls that are not obstacles, solid obstacles, ignored.
+  std::size_t boundaries = 0, walls = 0, obstacles = 0, ignored = 0;
   double scale_m_per_unit = 0.0;
   std::string scale_from;           ///< as SvgPlacement::scale_from
   double rotation_deg = 0.0;
