@@ -1,8 +1,9 @@
 // The localizer on real building drives (Radish logs) and the graphs made from their corrected
 // trajectories with generalizer corners (graphs/README.md). The bounds sit a few points below
 // the measured values in docs/evaluation.md: the raw CSAIL odometry localizes as the
-// localization issue asks (before half of the drive, then right >= 90 %); the degraded drives
-// localize early but stay right for 75-90 % of the time after.
+// localization issue asks (before half of the drive, then right >= 90 %), and so do degraded
+// drives of two buildings with turn errors of several degrees (--turn-noise 0.5) on the seeds
+// checked here; with the b21's own turn noise they localize early but stay right for 75-93 %.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -66,4 +67,30 @@ TEST(RealBuildings, RawCsailOdometryLocalizesBeforeHalfTheDriveAndStaysRight) {
   EXPECT_LT(result.share_confident_wrong, 0.08);
   const auto corners = evaluation::corner_accuracy(topology, result, trace.corner_times);
   EXPECT_GE(corners.precision, 0.6);  // the raw odometry's corners are mostly real turns
+}
+
+// The issue's acceptance drives: corrected logs of two buildings with odometry error of several
+// degrees per turn, from a uniform belief (docs/evaluation.md, first table; measured right after
+// 93.4-95.8 % on CSAIL and 92.2-93.9 % on Freiburg for these seeds).
+TEST(RealBuildings, TwoBuildingsMeetTheCriterionWithSeveralDegreesPerTurn) {
+  simulation::OdometryError error = simulation::paper_sized_error();
+  error.turn_noise_sd_deg_per_sqrt_deg = 0.5;
+  for (const std::string building : {"csail", "freiburg-101"}) {
+    const std::string log = kDrives + building + "-corrected.log.gz";
+    REQUIRE_FILE(log);
+    const auto graph = io::read_graph(kGraphs + building + ".rgx");
+    const model::Topology topology(graph);
+    const drives::Drive truth = drives::read_drive(log);
+    const auto poses = evaluation::truth_poses(truth);
+    for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+      SCOPED_TRACE(building + " seed " + std::to_string(seed));
+      const drives::Drive drive = simulation::degrade(truth, error, seed);
+      const auto trace = localization::localize_drive(topology, drive, {});
+      const auto result = evaluation::evaluate(topology, trace, poses);
+      ASSERT_TRUE(result.converged);
+      EXPECT_LT(result.distance_to_converge_m, 0.5 * trace.driven_m);
+      EXPECT_GE(result.share_right_after, 0.90);
+      EXPECT_LE(result.along.median, 3.0);
+    }
+  }
 }

@@ -68,8 +68,10 @@ struct LocalizerOptions {
   /// Confidence at or above which an estimate counts as localized.
   double confident = 0.5;
   /// Metres: places this close in the plane whose directions of travel agree within 60 deg are
-  /// one place (on whichever corridors), and their weights add up in the confidence.
-  double same_place_m = 5.0;
+  /// one place (on whichever corridors), and their weights add up in the confidence. 8 m: graphs
+  /// made from real drives have a hallway driven twice as two legs 1-2 m apart and knots of
+  /// 3-5 m corridors at a junction, whose hypotheses are one place for the robot.
+  double same_place_m = 8.0;
 };
 
 /// Where the robot is believed to be.
