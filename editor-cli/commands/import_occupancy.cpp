@@ -93,6 +93,7 @@ Imported finish(importers::OccupancyImport&& result, const std::optional<MapOrig
   r["spurs_pruned"] = s.spurs_pruned;
   r["junctions_merged"] = s.junctions_merged;
   r["widths_capped"] = s.widths_capped;
+  r["rooms_collapsed"] = s.rooms_collapsed;
   r["corridor_lines"] = s.corridor_lines;
   r["quality"] = Json{{"free_share", q.free_share},
                       {"worst_free_share", q.worst_free_share},
@@ -172,6 +173,13 @@ std::vector<Kind> occupancy_kinds() {
                   "m^2: smaller obstacle islands become free (default 0.05)")
         ->check(CLI::NonNegativeNumber);
     g->add_option("--simplify", o.simplify_tolerance_m, "metres: free-space outline tolerance (default 0.1)")
+        ->check(CLI::NonNegativeNumber);
+    g->add_flag("--collapse-rooms", o.collapse_rooms,
+                "replace each room (reached only through doors) by one node joined through its doors");
+    g->add_option("--door-max-width", o.door_max_width_m, "metres: widest passage that is a door (default 1.2)")
+        ->check(CLI::NonNegativeNumber);
+    g->add_option("--room-min-width", o.room_min_width_m,
+                  "metres: narrower rooms (largest inscribed circle) are not collapsed (default 2)")
         ->check(CLI::NonNegativeNumber);
   };
   kind.run = [state](const std::string& input, const CommonOptions& common, const Context& context) {

@@ -75,6 +75,19 @@ std::vector<SourceLine> corridor_lines(const geometry::MedialAxis& axis, const O
                                        const SegmentTest& segment_free, const ClearanceAt& line_clearance,
                                        double sample_step_m, CorridorStats& stats);
 
+/// Room collapsing (OccupancyOptions::collapse_rooms): the medial axis without its vertices of
+/// clearance <= door_max_width_m / 2 falls apart into wide regions, its narrow vertices into
+/// narrow pieces; a piece touching two regions or more is a door. The region with the most
+/// doors (then the longest skeleton) is the corridor network; every other region with a door
+/// whose largest clearance is at least room_min_width_m / 2 is a room, if the straight segment
+/// from its vertex of largest clearance to the room-side vertex of each door is free. A
+/// room's edges, and those of narrow pieces touching only it, are replaced by edges from
+/// that vertex to its door vertices (the other vertices are left without edges). Returns
+/// the number of rooms collapsed. Edges between wide vertices that pass a narrow point of
+/// line_clearance (sampled every sample_step_m; a door in a thin wall) are split there first.
+std::size_t collapse_rooms(geometry::MedialAxis& axis, const OccupancyOptions& options, const SegmentTest& segment_free,
+                           const ClearanceAt& line_clearance, double sample_step_m);
+
 /// Clearance at a point (grid metres) from a clearance field: the value of the cell under it.
 double clearance_at(const FreeGrid& grid, const std::vector<float>& clearance, const model::Vec2& grid_m);
 

@@ -28,6 +28,8 @@ void check_options(const OccupancyOptions& o) {
   non_negative(o.straighten_tolerance_m, "straighten_tolerance_m");
   non_negative(o.coverage_radius_m, "coverage_radius_m");
   non_negative(o.corridor_max_width_m, "corridor_max_width_m");
+  non_negative(o.door_max_width_m, "door_max_width_m");
+  non_negative(o.room_min_width_m, "room_min_width_m");
   if (!(o.band_clearance_percentile >= 0.0 && o.band_clearance_percentile <= 1.0))
     throw ContractError("import_occupancy: band_clearance_percentile must be in [0, 1]");
   if (!(o.quality_sample_step_m > 0.0) || !std::isfinite(o.quality_sample_step_m))
@@ -99,13 +101,11 @@ OccupancyImport import_occupancy(const OccupancyMap& map, const OccupancyOptions
   for (const auto& ring : rings) stats.ring_vertices_simplified += ring.size();
 
   report("skeleton", 0.45);
-  const geometry::MedialAxis axis = geometry::medial_axis(
+  geometry::MedialAxis axis = geometry::medial_axis(
       rings, [&](const model::Vec2& p) { return grid.is_free_at(p); }, {options.min_width_m / 2.0});
   stats.skeleton_vertices = axis.vertices.size();
   stats.skeleton_edges = axis.edges.size();
 
-  report("corridors", 0.6);
-  CorridorStats corridor_stats;
   const auto segment_free = [&](const model::Vec2& a, const model::Vec2& b) {
     const int steps = static_cast<int>(std::ceil((b - a).norm() / (0.5 * map.resolution_m)));
     for (int k = 0; k <= steps; ++k)
@@ -116,6 +116,13 @@ OccupancyImport import_occupancy(const OccupancyMap& map, const OccupancyOptions
   const auto line_clearance = [&](const model::Vec2& p) {
     return std::max(0.0, clearance_at(cleaned, clearance, p) - options.robot_radius_m);
   };
+  if (options.collapse_rooms) {
+    report("rooms", 0.55);
+    stats.rooms_collapsed = collapse_rooms(axis, options, segment_free, line_clearance, 0.5 * map.resolution_m);
+  }
+
+  report("corridors", 0.6);
+  CorridorStats corridor_stats;
   result.corridor_lines =
       corridor_lines(axis, options, segment_free, line_clearance, 0.5 * map.resolution_m, corridor_stats);
   stats.spurs_pruned = corridor_stats.spurs_pruned;

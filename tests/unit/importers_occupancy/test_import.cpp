@@ -146,6 +146,58 @@ TEST(OccupancyImport, WidthIsCappedWhereTheBandWouldLeaveFreeSpace) {
   EXPECT_LT(median.quality.band_free_share, 0.9);
 }
 
+// A 2 m corridor (y 12..14) with three 6 x 8.8 m rooms below it, each entered through a 0.9 m
+// door in the middle of its top wall and furnished with a 1 m table off its centre.
+std::string corridor_with_rooms() {
+  MapWriter writer(40, 20);
+  writer.carve(2, 12, 38, 14);
+  for (double x : {4.0, 15.0, 26.0})
+    writer.carve(x, 3, x + 6, 11.8).carve(x + 2.55, 11.8, x + 3.45, 12).carve(x + 4.5, 4, x + 5.5, 5, 0);
+  return writer.write("rooms");
+}
+
+TEST(OccupancyImport, RoomsCollapseToOneNodeThroughTheirDoor) {
+  const auto yaml = corridor_with_rooms();
+  auto in_room = [](const model::Vec2& p) { return p.y() < 11.8; };
+  const OccupancyImport plain = import_occupancy(yaml);
+  std::size_t plain_room_nodes = 0;
+  for (const auto& node : plain.graph.nodes) plain_room_nodes += in_room(node.position);
+  EXPECT_GE(plain_room_nodes, 9u);  // loops around the tables: several nodes per room
+  EXPECT_EQ(plain.stats.rooms_collapsed, 0u);
+
+  OccupancyOptions options;
+  options.collapse_rooms = true;
+  std::vector<std::string> stages;
+  const OccupancyImport collapsed = import_occupancy(yaml, options, [&](std::string_view stage, double) { stages.emplace_back(stage); });
+  EXPECT_EQ(collapsed.stats.rooms_collapsed, 3u);
+  EXPECT_NE(std::find(stages.begin(), stages.end(), "rooms"), stages.end());
+  const model::Graph& graph = collapsed.graph;
+  const auto degree = degrees(graph);
+  std::map<std::string, model::Vec2> position;
+  for (const auto& node : graph.nodes) position[node.id] = node.position;
+  // One node per room, a dead end joined to the corridor below the room's door.
+  std::vector<double> room_x;
+  for (const auto& node : graph.nodes)
+    if (in_room(node.position)) {
+      room_x.push_back(node.position.x());
+      EXPECT_EQ(degree.at(node.id), 1) << node.id;
+      for (const auto& corridor : graph.corridors)
+        if (corridor.from == node.id || corridor.to == node.id) {
+          const model::Vec2 door_side = position[corridor.from == node.id ? corridor.to : corridor.from];
+          EXPECT_GT(door_side.y(), 12.0) << corridor.id;
+          EXPECT_LT(door_side.y(), 14.0) << corridor.id;
+        }
+    }
+  ASSERT_EQ(room_x.size(), 3u);
+  std::sort(room_x.begin(), room_x.end());
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(room_x[k], 4.0 + 11.0 * k + 3.0, 2.0);
+  // Corridor: two dead ends, three T-junctions at the doors.
+  EXPECT_EQ(graph.nodes.size(), 8u);
+  EXPECT_EQ(graph.corridors.size(), 7u);
+  expect_quality(collapsed);
+  EXPECT_FALSE(validation::validate(graph).has_errors());
+}
+
 TEST(OccupancyImport, TooNarrowAndBadOptions) {
   const auto yaml = MapWriter(10, 10).carve(2, 4.8, 8, 5.2).write("narrow");  // 0.4 m gap
   EXPECT_THROW(import_occupancy(yaml), InputError);

@@ -93,6 +93,20 @@ struct OccupancyOptions {
   /// line's length (door frames, a pillar) be narrower than the band; 0 = the narrowest point,
   /// 1 = no cap.
   double band_clearance_percentile = 0.1;
+  /// Room collapsing (off by default). A room is free space that the corridor network reaches
+  /// only through doors, i.e. passages at most door_max_width_m wide: on the medial axis
+  /// without its door-narrow vertices, every region other than the one of longest skeleton
+  /// (the corridor network) that is at least room_min_width_m wide (its largest inscribed
+  /// circle) and has a door. Its skeleton is replaced by one node at the centre of its largest
+  /// inscribed circle, joined in a straight line to each door (a room whose centre does not
+  /// see a door in a straight line through free space is left as it is). Before spur pruning.
+  bool collapse_rooms = false;
+  /// Widest passage that counts as a door, metres: 1.2 m is a wide single door (a double door
+  /// is 1.6 m+); corridors must be wider than this for their rooms to come apart.
+  double door_max_width_m = 1.2;
+  /// Narrowest room, metres (diameter of its largest inscribed circle): 2 m; narrower
+  /// regions behind a door (closets, niches) keep their skeleton.
+  double room_min_width_m = 2.0;
   /// Topology builder settings for the corridor lines (see skeleton_build_options).
   BuildOptions build = skeleton_build_options();
   /// Quality report: sampling step along corridors and the coverage radius.
@@ -104,7 +118,7 @@ struct OccupancyOptions {
 };
 
 /// Called between pipeline stages: stage name ("read", "clean", "trace", "simplify",
-/// "skeleton", "corridors", "graph", "quality", "done") and the share of the work done, [0, 1].
+/// "skeleton", "rooms" (with collapse_rooms), "corridors", "graph", "quality", "done") and the share of the work done, [0, 1].
 using OccupancyProgress = std::function<void(std::string_view stage, double fraction)>;
 
 /// Free space as a polygon with holes, map frame, metres. Outer ring counter-clockwise,
@@ -159,6 +173,7 @@ struct OccupancyStats {
   std::size_t skeleton_vertices = 0, skeleton_edges = 0;  ///< medial axis as computed
   std::size_t spurs_pruned = 0, junctions_merged = 0;
   std::size_t widths_capped = 0;             ///< pieces whose width band_clearance_percentile lowered
+  std::size_t rooms_collapsed = 0;           ///< rooms replaced by one node (collapse_rooms)
   std::size_t corridor_lines = 0;            ///< SourceLines given to build_graph
   BuildReport build;                         ///< what build_graph did
 };
