@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 
@@ -318,10 +319,12 @@ WallPlanRaster rasterize_wall_plan(const SvgDrawing& drawing, const std::string&
   low -= Vec2(margin, margin);
   high += Vec2(margin, margin);
   const double columns = std::ceil((high.x() - low.x()) / res), rows = std::ceil((high.y() - low.y()) / res);
-  if (columns * rows > static_cast<double>(options.max_cells))
-    throw InputError(source, "the plan is " + std::to_string(report.width_m) + " x " + std::to_string(report.height_m) +
-                                 " m: at " + std::to_string(res) + " m per cell that is more than " +
-                                 std::to_string(options.max_cells) + " cells (is the scale right? else a coarser resolution)");
+  if (columns * rows > static_cast<double>(options.max_cells)) {
+    char text[200];
+    std::snprintf(text, sizeof text, "the plan is %.6g x %.6g m: at %.6g m per cell that is more than %zu cells", report.width_m,
+                  report.height_m, res, options.max_cells);
+    throw InputError(source, std::string(text) + " (is the scale right? else a coarser resolution)");
+  }
 
   Raster raster(low, res, static_cast<int>(columns), static_cast<int>(rows));
   for (const Element* boundary : boundaries) raster.fill(*boundary, Cell::free);
