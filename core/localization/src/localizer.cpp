@@ -296,6 +296,7 @@ std::vector<Estimate> RouteLocalizer::alternatives(std::size_t k) const {
     if (taken[i]) continue;
     Estimate best = places[i].estimate;
     double confidence = 0.0;
+    model::Vec2 weighted_position(0.0, 0.0);
     const double best_heading = heading_of(i);
     for (std::size_t m = i; m < places.size(); ++m) {
       const Estimate& other = places[m].estimate;
@@ -310,7 +311,10 @@ std::vector<Estimate> RouteLocalizer::alternatives(std::size_t k) const {
       }
       taken[m] = true;
       confidence += other.confidence;
+      weighted_position += other.confidence * other.position;
     }
+    // The place's expected position; corridor and offset stay the strongest hypothesis's.
+    if (best.offset_known && confidence > 0.0) best.position = weighted_position / confidence;
     best.confidence = std::min(1.0, confidence);
     result.push_back(best);
   }

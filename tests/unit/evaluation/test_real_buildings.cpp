@@ -71,7 +71,7 @@ TEST(RealBuildings, RawCsailOdometryLocalizesBeforeHalfTheDriveAndStaysRight) {
 
 // The acceptance drives: corrected logs of two buildings with odometry error of several
 // degrees per turn, from a uniform belief (docs/evaluation.md, first table; measured right after
-// 93.4-95.8 % on CSAIL and 92.2-93.9 % on Freiburg for these seeds).
+// 94.7-96.5 % on CSAIL and 92.9-94.8 % on Freiburg for these seeds).
 TEST(RealBuildings, TwoBuildingsMeetTheCriterionWithSeveralDegreesPerTurn) {
   simulation::OdometryError error = simulation::paper_sized_error();
   error.turn_noise_sd_deg_per_sqrt_deg = 0.5;

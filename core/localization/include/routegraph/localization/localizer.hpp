@@ -80,7 +80,10 @@ struct Estimate {
   model::JunctionIndex junction = model::kNone;  ///< how it was entered
   double offset = 0.0;       ///< metres from the corridor's start, clamped to [0, length]
   bool offset_known = true;  ///< false: the corridor is believed but not where on it
-  model::Vec2 position{0.0, 0.0};  ///< metres, graph's local frame
+  /// Metres, graph's local frame: the belief-weighted mean position of the hypotheses that make
+  /// up this place (within same_place_m, same direction), so in a hall driven along several
+  /// parallel legs it lies between them; point_at(corridor, offset) is the strongest one's.
+  model::Vec2 position{0.0, 0.0};
   double confidence = 0.0;   ///< [0, 1]: share of the belief at this place
 };
 
