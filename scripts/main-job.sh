@@ -62,6 +62,37 @@ trap 'rm -f "$tmp_report"' EXIT
     echo "[csail-localizability.svg](csail-localizability.svg). docs/evaluation.md has all buildings."
     echo
   fi
+  data=${ROUTEGRAPH_SHARED_DATA:-../shared/data}
+  if [ -f "$data/maps/gdc-2.yaml" ]; then
+    echo "## A floor plan: the GDC floor's occupancy-grid map"
+    echo
+    echo "SLAM map (ROS map_server) -> free space -> medial axis -> corridors with widths, with the"
+    echo "importer's quality report (docs/importers.md):"
+    echo
+    echo '```'
+    "$rg" --quiet import occupancy "$data/maps/gdc-2.yaml" -o "$out/gdc-2.rgx" --svg "$out/gdc-2.svg" \
+          --report-json "$out/gdc-2.import.json" --force
+    "$rg" info "$out/gdc-2.rgx" | head -n 4
+    "$rg" validate "$out/gdc-2.rgx" | grep 'checks run' || true
+    python3 -c 'import json,sys; q=json.load(open(sys.argv[1]))["quality"]; print("quality:", ", ".join(f"{k} {round(v, 3) if isinstance(v, float) else v}" for k, v in q.items() if v != ""))' \
+          "$out/gdc-2.import.json"
+    echo '```'
+    echo
+    echo "Picture: [gdc-2.svg](gdc-2.svg); report: [gdc-2.import.json](gdc-2.import.json)"
+    echo
+  fi
+  if [ -f "$data/osm/pickle-research-campus.osm" ]; then
+    echo "## A campus: OpenStreetMap paths, geo-referenced"
+    echo
+    echo '```'
+    "$rg" --quiet import osm "$data/osm/pickle-research-campus.osm" -o "$out/campus-osm.geojson" --tags highway \
+          --svg "$out/campus-osm.svg" --force
+    "$rg" info "$out/campus-osm.geojson" | head -n 5
+    echo '```'
+    echo
+    echo "Graph (GeoJSON, WGS84): [campus-osm.geojson](campus-osm.geojson); picture: [campus-osm.svg](campus-osm.svg)"
+    echo
+  fi
 } > "$tmp_report"
 mv "$tmp_report" "$report"
 trap - EXIT
