@@ -17,3 +17,9 @@ foreach(fixture IN LISTS fixtures)
            COMMAND ${BASH_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/run-fixture.sh $<TARGET_FILE:routegraph> ${fixture})
   set_tests_properties(cli.${command}.${name} PROPERTIES LABELS cli TIMEOUT 60)
 endforeach()
+
+# The README's main job, end to end (scripts/main-job.sh).
+add_test(NAME cli.main-job
+         COMMAND ${BASH_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/main-job-test.sh $<TARGET_FILE:routegraph>
+                 ${CMAKE_CURRENT_BINARY_DIR}/main-job-out)
+set_tests_properties(cli.main-job PROPERTIES LABELS cli TIMEOUT 300)
