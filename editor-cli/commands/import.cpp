@@ -54,7 +54,11 @@ int run_import(const ImportOptions& options, const Context& context) {
   Imported imported = kind->run(options.input, options.common, context);
   // --name wins; a kind that names nothing gets the input's stem.
   if (!options.common.graph_name.empty()) imported.graph.name = options.common.graph_name;
-  else if (imported.graph.name.empty()) imported.graph.name = std::filesystem::path(options.input).stem().string();
+  else if (imported.graph.name.empty()) {
+    std::filesystem::path stem = std::filesystem::path(options.input).stem();
+    if (std::filesystem::path(options.input).extension() == ".gz") stem = stem.stem();  // campus.osm.gz -> campus
+    imported.graph.name = stem.string();
+  }
   const model::Graph& graph = imported.graph;
   const model::Topology topology(graph);
   const validation::Report validation = validation::validate(graph);

@@ -2,12 +2,14 @@
 #include "routegraph/importers/osm.hpp"
 
 #include <tinyxml2.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <fstream>
 #include <system_error>
 
@@ -283,17 +285,31 @@ class OsmReader {
 
 OsmImport read_osm(const std::filesystem::path& path, const OsmOptions& options) {
   const std::string source = path.string();
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(source, "cannot open file");
   std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) throw InputError(source, "cannot open file");
   const auto size = std::filesystem::file_size(path, error);
   const std::size_t total = error ? 0 : static_cast<std::size_t>(size);
-  auto reader = [&file, &source](char* buffer, std::size_t bytes) -> std::size_t {
-    file.read(buffer, static_cast<std::streamsize>(bytes));
-    if (file.bad()) throw InputError(source, "read error");
-    return static_cast<std::size_t>(file.gcount());
+  // gzread passes plain files through, so .osm and .osm.gz (any name) share one path.
+  gzFile file = gzopen(source.c_str(), "rb");
+  if (file == nullptr) throw InputError(source, "cannot open file");
+  const std::unique_ptr<gzFile_s, int (*)(gzFile)> closer(file, gzclose);
+  gzbuffer(file, 1 << 17);
+  auto reader = [file, &source](char* buffer, std::size_t bytes) -> std::size_t {
+    const int n = gzread(file, buffer, static_cast<unsigned>(std::min<std::size_t>(bytes, 1u << 30)));
+    if (n < 0) {
+      int code = Z_OK;
+      const char* message = gzerror(file, &code);
+      throw InputError(source, std::string("corrupt or truncated gzip data: ") + (message ? message : "read error"));
+    }
+    return static_cast<std::size_t>(n);
   };
-  return OsmReader(source, options).read(reader, total);
+  // Progress in bytes of the file as stored (compressed or not).
+  OsmOptions with_progress = options;
+  if (options.progress)
+    with_progress.progress = [&options, file, total](std::size_t, std::size_t) {
+      options.progress(std::min<std::size_t>(static_cast<std::size_t>(gzoffset(file)), total), total);
+    };
+  return OsmReader(source, with_progress).read(reader, total);
 }
 
 OsmImport parse_osm(std::string_view text, const std::string& source, const OsmOptions& options) {

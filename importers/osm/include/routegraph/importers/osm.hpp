@@ -57,8 +57,9 @@ struct OsmOptions {
   /// Origin of the local frame; unset: the centre of the lat/lon bounding box of the nodes of
   /// the kept lines (alt 0).
   std::optional<model::GeoOrigin> origin;
-  /// Called after each chunk read (and once at the end) with bytes parsed so far and the file
-  /// size, for a progress display. May be empty.
+  /// Called after each chunk read (and once at the end) with bytes of the file read so far
+  /// (as stored: compressed bytes of a .osm.gz) and the file size, for a progress display.
+  /// May be empty.
   std::function<void(std::size_t bytes_done, std::size_t bytes_total)> progress;
 };
 
@@ -89,8 +90,9 @@ struct OsmImport {
   OsmReport report;
 };
 
-/// Reads an OSM XML file. Throws InputError naming the file, line and element for unreadable
-/// files, malformed or truncated XML, a missing root <osm>, missing ids or coordinates, and
+/// Reads an OSM XML file, plain or gzip-compressed (.osm.gz; detected by content, not by name).
+/// Throws InputError naming the file, line and element for unreadable
+/// files, corrupt or truncated gzip data, malformed or truncated XML, a missing root <osm>, missing ids or coordinates, and
 /// lat/lon out of range ("node 123"); ContractError for an out-of-range requested origin.
 /// Ways filtered out or closed areas are dropped and counted; bad ways as skip_bad_ways says.
 OsmImport read_osm(const std::filesystem::path& path, const OsmOptions& options = {});
