@@ -41,8 +41,9 @@ bool is_hidden(const XMLElement& element) {
   return style.find("display:none") != std::string::npos;
 }
 
-bool is_shape(std::string_view tag) {
-  return tag == "line" || tag == "polyline" || tag == "polygon" || tag == "rect" || tag == "path";
+bool is_shape(std::string_view tag, const SvgReadOptions& options) {
+  return tag == "line" || tag == "polyline" || tag == "polygon" || tag == "rect" || tag == "path" ||
+         (options.circles && (tag == "circle" || tag == "ellipse"));
 }
 
 std::string xml_error_text(const tinyxml2::XMLDocument& document) {
@@ -128,7 +129,7 @@ class ShapeReader {
   void walk(const XMLElement& element, Affine to_root, const std::map<std::string, std::string>& inherited) {
     const std::string tag(local_name(element.Name()));
     if (is_not_rendered(tag) || is_hidden(element)) return;
-    const bool shape = is_shape(tag);
+    const bool shape = is_shape(tag, options_);
     if (shape) ++shape_count_;
     const char* id = element.Attribute("id");
     const std::string label = tag + "#" + (id ? std::string(id) : std::to_string(shape_count_));
@@ -168,6 +169,8 @@ class ShapeReader {
       if (tag == "polygon") builder.close();
     } else if (tag == "rect") {
       trace_rect(element, label, builder);
+    } else if (tag == "circle" || tag == "ellipse") {
+      trace_ellipse(element, tag, label, builder);
     } else {  // path
       const char* data = element.Attribute("d");
       checked(element, label, "d", [&] {
@@ -176,6 +179,23 @@ class ShapeReader {
       });
     }
     return builder.finish();
+  }
+
+  // SVG 9.3-9.4: cx, cy default 0; r (circle) or rx, ry (ellipse: a missing one takes the
+  // other's value, as SVG 2's "auto"); a zero radius disables rendering, a negative one is an error.
+  void trace_ellipse(const XMLElement& element, const std::string& tag, const std::string& label,
+                     OutlineBuilder& builder) const {
+    auto number = [&](const char* name) { return length(element, label, name); };
+    const double cx = number("cx"), cy = number("cy");
+    double rx = number(tag == "circle" ? "r" : "rx"), ry = tag == "circle" ? rx : number("ry");
+    if (tag == "ellipse" && !element.Attribute("rx")) rx = ry;
+    if (tag == "ellipse" && !element.Attribute("ry")) ry = rx;
+    if (rx < 0 || ry < 0) throw InputError(source_, element.GetLineNum(), label, "negative radius");
+    if (rx == 0 || ry == 0) return;
+    builder.move_to({cx + rx, cy});
+    builder.arc_to(rx, ry, 0, false, true, {cx - rx, cy});
+    builder.arc_to(rx, ry, 0, false, true, {cx + rx, cy});
+    builder.close();
   }
 
   void trace_rect(const XMLElement& element, const std::string& label, OutlineBuilder& builder) const {

@@ -57,6 +57,33 @@ TEST(SvgShapes, EveryElementKind) {
   EXPECT_EQ(d.shapes[4].points, (std::vector<Vec2>{{0, 0}, {2, 0}, {2, 2}}));
 }
 
+// Circles and ellipses only when asked for (wall plans: pillars); flattened within the
+// tolerance, closed, transformed like any shape; a negative radius is an error.
+TEST(SvgShapes, CirclesAndEllipsesWhenAskedFor) {
+  const std::string body = R"~(
+    <circle id="pillar" cx="10" cy="20" r="5"/>
+    <ellipse cx="0" cy="0" rx="4" ry="2" transform="translate(100 0)"/>
+    <ellipse cx="0" cy="0" ry="3"/>
+    <circle cx="1" cy="1" r="0"/>)~";
+  const std::string file = write_svg("CirclesAndEllipsesWhenAskedFor", svg(body));
+  EXPECT_TRUE(read_svg_shapes(file, {0.01}).shapes.empty());
+  const SvgDrawing d = read_svg_shapes(file, {.flatten_tolerance = 0.01, .circles = true});
+  ASSERT_EQ(d.shapes.size(), 3u);  // r = 0 is not rendered
+  EXPECT_EQ(d.shapes[0].tag, "circle");
+  EXPECT_EQ(d.shapes[0].id, "pillar");
+  EXPECT_TRUE(d.shapes[0].closed);
+  EXPECT_GT(d.shapes[0].points.size(), 16u);
+  for (const Vec2& p : d.shapes[0].points) EXPECT_NEAR((p - Vec2(10, 20)).norm(), 5.0, 0.011);
+  EXPECT_EQ(d.shapes[1].tag, "ellipse");
+  for (const Vec2& p : d.shapes[1].points) {
+    const double u = (p.x() - 100) / 4, v = p.y() / 2;
+    EXPECT_NEAR(u * u + v * v, 1.0, 0.02);
+  }
+  for (const Vec2& p : d.shapes[2].points) EXPECT_NEAR(p.norm(), 3.0, 0.011);  // rx takes ry's value
+  const std::string bad = write_svg("NegativeRadius", svg(R"(<circle cx="1" cy="1" r="-2"/>)"));
+  EXPECT_THROW(read_svg_shapes(bad, {.flatten_tolerance = 0.1, .circles = true}), InputError);
+}
+
 TEST(SvgShapes, EachTransformKind) {
   struct Case {
     const char* transform;

@@ -137,6 +137,29 @@ TEST(WallPlan, RingAroundAFilledBlock) {
   expect_quality(result.occupancy);
 }
 
+TEST(WallPlan, RoundPillarIsAnObstacle) {
+  // A 24 m square hall with a round pillar of radius 4 m in the middle (a <circle>, filled by
+  // SVG's default): the pillar's cells are occupied, the free space gets one hole and the
+  // graph is a ring around it.
+  const auto plan = write_plan("pillar", R"svg(<rect x="0" y="0" width="24" height="24" fill="none" stroke="black" stroke-width="0.1"/>
+  <circle cx="12" cy="12" r="4"/>)svg");
+  const WallPlanRaster raster = read_wall_plan(plan, metres());
+  EXPECT_EQ(raster.report.obstacles, 1u);
+  const OccupancyMap& map = raster.map;
+  const auto cell_at = [&](double x, double y) {  // plan metres, y up
+    const model::Vec2 g = model::Vec2(x, y) - map.origin;
+    return map.at(static_cast<int>(g.x() / map.resolution_m), static_cast<int>(g.y() / map.resolution_m));
+  };
+  EXPECT_EQ(cell_at(12.0, -12.0), Cell::occupied);   // the centre
+  EXPECT_EQ(cell_at(15.5, -12.0), Cell::occupied);   // inside the rim
+  EXPECT_EQ(cell_at(16.5, -12.0), Cell::free);       // just outside
+  const WallsImport result = import_walls(plan, metres());
+  ASSERT_EQ(result.occupancy.free_space.size(), 1u);
+  EXPECT_EQ(result.occupancy.free_space[0].holes.size(), 1u);
+  for (const auto& [id, degree] : degrees(result.occupancy.graph)) EXPECT_EQ(degree, 2) << id;
+  expect_quality(result.occupancy);
+}
+
 TEST(WallPlan, TransformsViewBoxAndMarkedLength) {
   // The L of the first test drawn in a group scaled by 2 and moved by (100, 50); a scale bar
   // (ignored as a wall) of 10 drawn units = 20 root units gives 10 m: 0.5 m per root unit.

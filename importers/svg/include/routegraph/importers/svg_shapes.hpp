@@ -29,6 +29,7 @@ namespace routegraph::importers {
 /// One drawn outline: a whole <line>/<polyline>/<polygon>/<rect>, or one subpath of a <path>.
 struct SvgShape {
   std::string tag;                  ///< element name: "line", "polyline", "polygon", "rect", "path"
+                                    ///< (and "circle", "ellipse" with SvgReadOptions::circles)
   std::string id;                   ///< the element's id attribute; empty if it has none
   std::size_t index = 0;            ///< 1-based position among the file's shape elements (document order)
   std::size_t subpath = 0;          ///< 0-based subpath of a <path> (each moveto starts one); else 0
@@ -46,6 +47,9 @@ struct SvgReadOptions {
   /// Root user units, > 0: the flattened polyline of a curve (Bezier, arc, rounded rect
   /// corner) stays within this distance of the true curve.
   double flatten_tolerance = 0.1;
+  /// Also read <circle> and <ellipse> as closed outlines (flattened like arcs). Off by
+  /// default: in centre-line drawings circles mark nodes; wall plans turn it on (pillars).
+  bool circles = false;
 };
 
 struct SvgDrawing {
@@ -55,8 +59,9 @@ struct SvgDrawing {
   double viewport_height = 0.0;
 };
 
-/// Reads the SVG file at `path`. Elements other than the five shapes (text, circle, use,
-/// image...) are ignored, and so is anything under display="none" or style="display:none". Path data: M L H V Z C S Q T A and their relative forms, implicit
+/// Reads the SVG file at `path`. Elements other than the five shapes (and circle and ellipse
+/// with SvgReadOptions::circles) are ignored (text, use, image...), and so is anything under
+/// display="none" or style="display:none". Path data: M L H V Z C S Q T A and their relative forms, implicit
 /// repeats and the compact number syntax ("1.5.5", "-1-2", arc flags without separators).
 /// Numbers may carry px, mm, cm, in, pt or pc (converted to px).
 /// Throws InputError (file, line, element, what) for unreadable files, malformed XML, a root

@@ -35,7 +35,8 @@ struct WallPlanOptions {
   std::optional<double> scale_m_per_unit;
   /// Empty, or two control points: geo-referencing (they fix the scale).
   std::vector<SvgControlPoint> control_points;
-  SvgReadOptions read;  ///< curve flattening tolerance, root user units
+  /// Curve flattening tolerance (root user units); circles and ellipses are read (pillars).
+  SvgReadOptions read{.flatten_tolerance = 0.1, .circles = true};
   /// Raster cell size, metres, > 0. 0.05 m resolves 0.1 m walls and the 0.7 m+ doors a robot
   /// uses; the import time grows with the inverse square.
   double resolution_m = 0.05;
