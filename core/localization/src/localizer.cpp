@@ -56,7 +56,7 @@ RouteLocalizer::RouteLocalizer(const model::Topology& topology, const LocalizerO
   const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   if (!positive(options.length.slope) || !positive(options.angle.slope) || !positive(options.short_corridor_m) ||
       !(options.background_mass > 0.0 && options.background_mass < 1.0) || options.max_chain < 1 ||
-      !(options.prune_ratio >= 0.0 && options.prune_ratio < 1.0) || !(options.phantom_factor > 0.0) ||
+      !(options.prune_ratio >= 0.0 && options.prune_ratio < 1.0) || !(options.phantom_factor > 0.0) || !(options.wiggle_factor > 0.0) ||
       !(options.missed_junction_factor > 0.0) || !(options.background_factor > 0.0))
     throw ContractError("localizer options out of range (see localizer.hpp)");
   scratch_.assign(topology.junctions().size(), kNone);
@@ -93,12 +93,16 @@ void RouteLocalizer::commit_confirmed_corners() {
 RouteLocalizer::Belief RouteLocalizer::step(const Belief& last, const Belief* previous, const Step& corner,
                                             const Step* previous_corner) const {
   Collector collector(scratch_);
-  propagate(last, corner, 0.0, collector);
+  propagate(last, corner, 0.0, collector, options_.phantom_factor, 0.0);
   // One junction seen as two corners (a wide, rounded turn): the two corners together,
   // applied to the belief before the first of them.
   if (previous && previous_corner && corner.before_m < options_.short_corridor_m) {
     const Step merged{wrap_deg(previous_corner->angle_deg + corner.angle_deg), previous_corner->before_m};
-    propagate(*previous, merged, corner.before_m / 2.0, collector);
+    // Two opposite turns that nearly cancel: a wiggle, the robot still in its corridor (the
+    // phantom offset then also covers the short piece between them).
+    const bool wiggle = std::abs(merged.angle_deg) < options_.generalizer.min_corner_angle_deg;
+    propagate(*previous, merged, corner.before_m / 2.0, collector, wiggle ? options_.wiggle_factor : options_.phantom_factor,
+              wiggle ? corner.before_m : 0.0);
   }
   Belief result = collector.finish(last.background * options_.background_factor);
   normalise(result);
@@ -141,7 +145,8 @@ void RouteLocalizer::walk(JunctionIndex j, double offset, double weight, bool kn
   }
 }
 
-void RouteLocalizer::propagate(const Belief& from, const Step& corner, double new_entry, Collector& out) const {
+void RouteLocalizer::propagate(const Belief& from, const Step& corner, double new_entry, Collector& out, double phantom,
+                               double phantom_extra_m) const {
   constexpr int kMaxPassed = 64;
   const double alpha = corner.angle_deg;
   const auto transitions = [&](JunctionIndex j, double offset, double weight, bool known) {
@@ -175,7 +180,7 @@ void RouteLocalizer::propagate(const Belief& from, const Step& corner, double ne
       out.offer(*turn, w, known ? std::clamp(length - offset, 0.0, length) + new_entry : 0.0, known);
     }
     // Phantom detection: no such corner, the robot is still in the same corridor.
-    out.offer(j, weight * options_.phantom_factor * overshoot_fit(offset, length, options_.length_slack_m), offset,
+    out.offer(j, weight * phantom * overshoot_fit(offset, length, options_.length_slack_m), offset + phantom_extra_m,
               known);
   };
   for (const Hypothesis& h : from.active)

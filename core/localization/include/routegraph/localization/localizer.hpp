@@ -51,6 +51,11 @@ struct LocalizerOptions {
   double missed_junction_factor = 0.9;
   /// Factor for "this corner does not exist" (the paper's phantom detection).
   double phantom_factor = 0.1;
+  /// Factor for "these two corners do not exist" when two corners closer than short_corridor_m
+  /// turn opposite ways and together by less than the generalizer's min_corner_angle_deg: a
+  /// wiggle (swerving around people, a corridor shifted by a door frame), not two phantoms
+  /// (phantom_factor^2 = 0.01). 0.6: measured best of 0.1-1 on the Radish buildings.
+  double wiggle_factor = 0.6;
   /// Metres: corridors shorter than this may be driven through inside one detected corner
   /// (chamfered corners, jogs), and two corners this close may be one junction (wide turns).
   /// 4 m: jogs are 3-4 m; 6 m chained through the knots of 4-6 m corridors of real buildings.
@@ -133,7 +138,8 @@ class RouteLocalizer {
   };
   class Collector;
   Belief step(const Belief& last, const Belief* previous, const Step& corner, const Step* previous_corner) const;
-  void propagate(const Belief& from, const Step& corner, double new_entry, Collector& out) const;
+  void propagate(const Belief& from, const Step& corner, double new_entry, Collector& out, double phantom,
+                 double phantom_extra_m) const;
   template <typename Emit>
   void walk(model::JunctionIndex j, double offset, double weight, bool known, double slack, int depth,
             const Emit& emit) const;
