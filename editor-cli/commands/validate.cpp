@@ -1,5 +1,6 @@
-// routegraph validate GRAPH [--json] [--checks PATTERNS] | validate --list
+// routegraph validate GRAPH [--json] [--checks PATTERNS] [--max-per-check N] | validate --list
 #include <iostream>
+#include <map>
 #include <optional>
 
 #include "commands/commands.hpp"
@@ -15,7 +16,21 @@ struct ValidateOptions {
   bool json = false;
   bool list = false;
   std::string checks;  // comma-separated id patterns, empty = all
+  std::size_t max_per_check = 0;  // text output: issues shown per check, 0 = all
 };
+
+// The first `limit` issues of every check (all if limit is 0), and how many of each were left out.
+std::vector<validation::Issue> first_per_check(const std::vector<validation::Issue>& issues, std::size_t limit,
+                                               std::map<std::string, std::size_t>& left_out) {
+  if (limit == 0) return issues;
+  std::map<std::string, std::size_t> shown;
+  std::vector<validation::Issue> kept;
+  for (const auto& issue : issues) {
+    if (shown[issue.check_id]++ < limit) kept.push_back(issue);
+    else ++left_out[issue.check_id];
+  }
+  return kept;
+}
 
 int list_checks(const validation::Registry& registry, bool json) {
   if (json) {
@@ -88,8 +103,11 @@ int run_validate(const ValidateOptions& options, const Context& context) {
                     {"checks_run", report.checks_run},
                     {"ambiguity", ambiguity ? ambiguity_json(*ambiguity, validation_options.ambiguity) : Json()}});
   } else {
-    print_issues(std::cout, report.issues);
+    std::map<std::string, std::size_t> left_out;
+    print_issues(std::cout, first_per_check(report.issues, options.max_per_check, left_out));
     if (!context.quiet) {
+      for (const auto& [check, count] : left_out)
+        std::cout << "... " << counted(count, "more issue") << " of " << check << " not shown (--max-per-check 0 shows all)\n";
       std::cout << counted(report.errors, "error") << ", " << counted(report.warnings, "warning") << ", "
                 << counted(report.infos, "info") << " (" << counted(report.checks_run.size(), "check")
                 << " run)\n";
@@ -112,6 +130,9 @@ Registration register_validate(CLI::App& app, const Context& context) {
                        "comma-separated check id patterns: '*' wildcards, '-' prefix excludes "
                        "(e.g. 'topology.*,-topology.not_strongly_connected')");
         sub.add_flag("--list", o.list, "list the registered checks and exit");
+        sub.add_option("--max-per-check", o.max_per_check,
+                       "text output: show at most N issues of each check, then how many more (0 = all, the default; "
+                       "--json always lists all)");
       },
       run_validate);
 }
