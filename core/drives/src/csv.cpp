@@ -10,7 +10,7 @@ namespace {
 constexpr std::string_view kColumns[] = {"t", "x", "y", "theta", "left", "right"};
 
 bool is_header(std::string_view line) {
-  const auto fields = split_fields(line, ',');
+  const auto fields = split_trimmed(line, ',');
   if (fields.size() != std::size(kColumns)) return false;
   for (std::size_t i = 0; i < fields.size(); ++i)
     if (fields[i] != kColumns[i]) return false;
@@ -52,7 +52,7 @@ Drive read_csv(LineSource& lines, const ReadOptions& options) {
       header_seen = true;
       continue;
     }
-    const auto fields = split_fields(text, ',');
+    const auto fields = split_trimmed(text, ',');
     if (fields.size() != std::size(kColumns)) {
       bad.report(lines.name(), lines.line_number(),
                  "expected 6 fields t,x,y,theta,left,right, has " + std::to_string(fields.size()));

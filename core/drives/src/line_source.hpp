@@ -9,6 +9,7 @@
 
 #include "routegraph/drives/drive.hpp"
 #include "routegraph/drives/line_source.hpp"
+#include "routegraph/text.hpp"
 
 namespace routegraph::drives::detail {
 
@@ -17,9 +18,8 @@ using drives::LineSource;
 
 /// Whitespace-separated tokens of a line.
 std::vector<std::string_view> split_whitespace(std::string_view line);
-/// The text between separators (empty fields kept), each trimmed of spaces and tabs.
-std::vector<std::string_view> split_fields(std::string_view line, char separator);
-std::string_view trim(std::string_view text);
+using text::split_trimmed;
+using text::trim;
 
 /// Parses the whole token as a number; false if it is not one (or not finite).
 bool parse_finite(std::string_view token, double& value);

@@ -3,6 +3,7 @@
 
 #include "checks/checks.hpp"
 #include "routegraph/error.hpp"
+#include "routegraph/text.hpp"
 
 namespace routegraph::validation {
 namespace {
@@ -28,12 +29,7 @@ bool glob_match(std::string_view pattern, std::string_view text) {
   return p == pattern.size();
 }
 
-std::string_view trim(std::string_view text) {
-  const auto first = text.find_first_not_of(" \t");
-  if (first == std::string_view::npos) return {};
-  const auto last = text.find_last_not_of(" \t");
-  return text.substr(first, last - first + 1);
-}
+using text::trim;
 
 }  // namespace
 

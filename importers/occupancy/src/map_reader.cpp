@@ -12,6 +12,7 @@
 
 #include "routegraph/error.hpp"
 #include "routegraph/importers/occupancy.hpp"
+#include "routegraph/text.hpp"
 
 namespace routegraph::importers {
 namespace {
@@ -21,12 +22,7 @@ struct YamlValue {
   int line = 0;
 };
 
-std::string trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string_view::npos) return {};
-  const auto last = s.find_last_not_of(" \t\r");
-  return std::string(s.substr(first, last - first + 1));
-}
+std::string trim(std::string_view s) { return std::string(text::trim(s)); }
 
 std::string unquote(const std::string& s) {
   if (s.size() >= 2 && (s.front() == '"' || s.front() == '\'') && s.back() == s.front())

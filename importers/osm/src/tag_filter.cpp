@@ -3,26 +3,12 @@
 
 #include "routegraph/error.hpp"
 #include "routegraph/importers/osm.hpp"
+#include "routegraph/text.hpp"
 
 namespace routegraph::importers {
 namespace {
 
-std::string_view trim(std::string_view text) {
-  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
-  while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
-  return text;
-}
-
-/// Pieces of `text` between `separator`s, trimmed (an empty text gives one empty piece).
-std::vector<std::string_view> split(std::string_view text, char separator) {
-  std::vector<std::string_view> pieces;
-  for (;;) {
-    const std::size_t at = text.find(separator);
-    pieces.push_back(trim(text.substr(0, at)));
-    if (at == std::string_view::npos) return pieces;
-    text.remove_prefix(at + 1);
-  }
-}
+using text::trim;
 
 [[noreturn]] void bad_filter(std::string_view text, const std::string& why) {
   throw InputError("tag filter", std::nullopt, "\"" + std::string(text) + "\"",
@@ -41,7 +27,7 @@ OsmTagFilter OsmTagFilter::pedestrian() {
 OsmTagFilter OsmTagFilter::parse(std::string_view text) {
   if (trim(text).empty()) bad_filter(text, "empty filter");
   OsmTagFilter filter;
-  for (const std::string_view clause : split(text, ',')) {
+  for (const std::string_view clause : text::split_trimmed(text, ',')) {
     const std::size_t equals = clause.find('=');
     OsmTagRule rule;
     rule.key = std::string(trim(clause.substr(0, equals)));
@@ -49,7 +35,7 @@ OsmTagFilter OsmTagFilter::parse(std::string_view text) {
     if (equals != std::string_view::npos) {
       const std::string_view values = trim(clause.substr(equals + 1));
       if (values != "*")
-        for (const std::string_view value : split(values, '|')) {
+        for (const std::string_view value : text::split_trimmed(values, '|')) {
           if (value.empty()) bad_filter(text, "an empty value for key '" + rule.key + "'");
           rule.values.emplace_back(value);
         }

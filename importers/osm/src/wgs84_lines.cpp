@@ -7,16 +7,12 @@
 #include <limits>
 
 #include "routegraph/geo/local_frame.hpp"
+#include "routegraph/text.hpp"
 
 namespace routegraph::importers {
 namespace {
 
-std::string_view trim(std::string_view text) {
-  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
-  while (!text.empty() && blank(text.front())) text.remove_prefix(1);
-  while (!text.empty() && blank(text.back())) text.remove_suffix(1);
-  return text;
-}
+using text::trim;
 
 }  // namespace
 
