@@ -209,8 +209,14 @@ WallPlanRaster rasterize_wall_plan(const SvgDrawing& drawing, const std::string&
   WallPlanRaster out;
   WallPlanReport& report = out.report;
 
-  // Elements with their roles; ignored ones are counted and dropped before the scale (a scale
-  // bar may be data-role="ignore" and still carry data-length-m).
+  // The placement sees every shape: a scale bar may be data-role="ignore" and still carry
+  // data-length-m. Then the elements with their roles and placed outlines (a <path>'s subpaths
+  // are one element).
+  const SvgPlacement placement = place_svg_drawing(drawing, source, options.scale_m_per_unit, options.control_points);
+  report.scale_m_per_unit = placement.scale_m_per_unit;
+  report.scale_from = placement.scale_from;
+  report.rotation_deg = placement.rotation_deg;
+  report.origin = placement.origin;
   std::vector<Element> elements;
   for (const SvgShape& shape : drawing.shapes) {
     if (shape.subpath == 0) {
@@ -220,6 +226,10 @@ WallPlanRaster rasterize_wall_plan(const SvgDrawing& drawing, const std::string&
       elements.push_back(std::move(element));
     }
     elements.back().closed.push_back(shape.closed);
+    std::vector<Vec2> placed;
+    placed.reserve(shape.points.size());
+    for (const Vec2& p : shape.points) placed.push_back(placement.apply(p));
+    elements.back().outlines.push_back(std::move(placed));
   }
   const std::size_t drawn = static_cast<std::size_t>(
       std::count_if(elements.begin(), elements.end(), [](const Element& e) { return e.role != Role::ignore; }));
@@ -227,20 +237,6 @@ WallPlanRaster rasterize_wall_plan(const SvgDrawing& drawing, const std::string&
     throw InputError(source, "no walls and no boundary: no line, polyline, polygon, rect or path is drawn (other than "
                              "data-role=\"ignore\")");
 
-  const SvgPlacement placement = place_svg_drawing(drawing, source, options.scale_m_per_unit, options.control_points);
-  report.scale_m_per_unit = placement.scale_m_per_unit;
-  report.scale_from = placement.scale_from;
-  report.rotation_deg = placement.rotation_deg;
-  report.origin = placement.origin;
-  {
-    std::size_t e = 0;
-    for (const SvgShape& shape : drawing.shapes) {
-      if (shape.subpath == 0 && &shape != elements[e].first) ++e;
-      std::vector<Vec2> placed;
-      for (const Vec2& p : shape.points) placed.push_back(placement.apply(p));
-      elements[e].outlines.push_back(std::move(placed));
-    }
-  }
 
   double max_thickness = 0.0;
   for (Element& element : elements) {
@@ -371,6 +367,10 @@ WallsImport import_walls(const std::filesystem::path& path, const WallPlanOption
   WallsImport result;
   result.plan = std::move(raster.report);
   result.occupancy = import_occupancy(raster.map, options, progress);
+  if (result.plan.origin) {  // placed by control points: the graph's frame is ENU at the first one
+    result.occupancy.graph.origin = *result.plan.origin;
+    result.occupancy.graph.georeferenced = true;
+  }
   return result;
 }
 

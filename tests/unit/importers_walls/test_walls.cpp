@@ -160,6 +160,24 @@ TEST(WallPlan, RoundPillarIsAnObstacle) {
   expect_quality(result.occupancy);
 }
 
+TEST(WallPlan, ControlPointsGeoReferenceTheGraph) {
+  // The L of LCorridorIsOneCornerNode placed by two control points 20 m apart east-west (about
+  // 0.000256 deg of longitude at 30 deg N): the graph is in ENU metres at the first and carries
+  // that origin.
+  const auto plan = write_plan("l", R"svg(<polygon points="0,0 20,0 20,20 18,20 18,2 0,2" fill="none" stroke="black" stroke-width="0.1"/>)svg");
+  WallPlanOptions options;
+  options.control_points = {{{0, 0}, 30.0, -97.0}, {{20, 0}, 30.0, -97.0 + 20.0 / 96486.0}};
+  const WallsImport result = import_walls(plan, options);
+  ASSERT_TRUE(result.plan.origin);
+  const model::Graph& graph = result.occupancy.graph;
+  EXPECT_TRUE(graph.georeferenced);
+  ASSERT_TRUE(graph.origin);
+  EXPECT_NEAR(graph.origin->lat, 30.0, 1e-9);
+  EXPECT_NEAR(graph.origin->lon, -97.0, 1e-9);
+  EXPECT_NEAR(result.plan.scale_m_per_unit, 1.0, 0.01);
+  EXPECT_EQ(graph.nodes.size(), 3u);
+}
+
 TEST(WallPlan, TransformsViewBoxAndMarkedLength) {
   // The L of the first test drawn in a group scaled by 2 and moved by (100, 50); a scale bar
   // (ignored as a wall) of 10 drawn units = 20 root units gives 10 m: 0.5 m per root unit.

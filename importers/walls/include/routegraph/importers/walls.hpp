@@ -84,8 +84,9 @@ struct WallsImport {
   WallPlanReport plan;
 };
 
-/// read_wall_plan + import_occupancy. Progress stages: "read", "rasterise", then those of
-/// import_occupancy. Throws as both.
+/// read_wall_plan + import_occupancy. With control points the graph is geo-referenced (origin =
+/// the first control point, frame ENU there). Progress stages: "read", "rasterise", then those
+/// of import_occupancy. Throws as both.
 WallsImport import_walls(const std::filesystem::path& path, const WallPlanOptions& plan_options = {},
                          const OccupancyOptions& options = {}, const OccupancyProgress& progress = {});
 
