@@ -230,7 +230,9 @@ WorkGraph build_corridors(const std::vector<CleanLine>& lines, const Noded& node
     crossings_left = false;
     for (const geometry::Crossing& crossing : geometry::intersect(segments, intersect_options)) {
       const std::uint32_t a = chain_of[crossing.tag_a], b = chain_of[crossing.tag_b];
-      if (levels_conflict(chains[a].attributes.level, chains[b].attributes.level)) continue;
+      const Attributes& x = chains[a].attributes;
+      const Attributes& y = chains[b].attributes;
+      if (apart(x.level, x.layer, y.level, y.layer)) continue;  // a bridge over a road is no crossing
       if (same_ends(segments[crossing.tag_a], segments[crossing.tag_b])) continue;  // duplicates, merged later
       crossings_left = true;
       for (std::uint32_t c : {a, b})

@@ -327,6 +327,20 @@ TEST(BuildGraph, LevelIsKeptAndDifferentLevelsDoNotCross) {
   EXPECT_EQ(build_graph({upper, lower}).corridors.size(), 4u);
 }
 
+TEST(BuildGraph, ACurvedBridgeIsStraightenedLikeAnyLine) {
+  // A bridge (layer 1) with a 5 cm wobble over a footway: straightening must not take the
+  // bridge-over-footway overlap for a crossing it creates, so the wobble is removed and the
+  // bridge stays one corridor between its two ends (no bend nodes).
+  SourceLine footway = make_line("footway", {{0, -10}, {0, 10}});
+  SourceLine bridge = make_line("bridge", {{-10, 0}, {-5, 0.05}, {0, 0}, {5, -0.05}, {10, 0}});
+  bridge.layer = 1;
+  BuildReport report;
+  const auto graph = build_graph({footway, bridge}, keep_all(), &report);
+  EXPECT_EQ(report.crossings, 0u);
+  EXPECT_EQ(graph.nodes.size(), 4u);
+  EXPECT_EQ(graph.corridors.size(), 2u);
+}
+
 TEST(BuildGraph, LinesOnDifferentLayersCrossWithoutMeetingButJoinAtSharedVertices) {
   // A road bridge (layer 1) over a footway (layer 0): no crossing node, no snap; its ramps
   // (layer 0) share the bridge's end vertices and join it there.
