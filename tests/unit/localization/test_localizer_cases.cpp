@@ -176,8 +176,8 @@ TEST(RouteLocalizerCases, OffsetIsCarriedAcrossJunctionsOnLongStraightRuns) {
 
 // The robot swerves sideways by 2 m at 45 degrees in the middle of a long corridor (around a
 // trolley, a shifted door frame): the generalizer sees two opposite 45 degree corners 3 m apart.
-// That is a wiggle, not two phantom corners: the estimate stays on the corridor.
-TEST(RouteLocalizerCases, AWiggleInACorridorIsNotTwoPhantomCorners) {
+// That is a wiggle, not a phantom corner: the estimate stays on the corridor.
+TEST(RouteLocalizerCases, AWiggleInACorridorKeepsTheRobotInIt) {
   const model::Graph graph = comb_floor();
   const model::Topology topology(graph);
   std::vector<std::string> route{"back-w", "back-e", "h12"};
@@ -217,10 +217,10 @@ TEST(RouteLocalizerCases, AWiggleInACorridorIsNotTwoPhantomCorners) {
     return checked ? static_cast<double>(right) / checked : 0.0;
   };
   localization::LocalizerOptions defaults;
-  localization::LocalizerOptions two_phantoms;
-  two_phantoms.wiggle_factor = two_phantoms.phantom_factor * two_phantoms.phantom_factor;
-  // Measured: 0.98 of the samples right after the swerve with the wiggle rule, 0 when the two
-  // corners are scored as two phantoms.
+  localization::LocalizerOptions two_phantoms;  // a wiggle scored as one phantom, as before the rule
+  two_phantoms.wiggle_factor = two_phantoms.phantom_factor;
+  // Measured: 0.98 of the samples right after the swerve with the wiggle rule, 0 when the pair
+  // is scored as one phantom.
   const double with_wiggle = right_share_after_swerve(defaults);
   EXPECT_GE(with_wiggle, 0.9);
   EXPECT_GE(with_wiggle, right_share_after_swerve(two_phantoms));

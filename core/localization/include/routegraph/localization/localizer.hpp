@@ -52,9 +52,10 @@ struct LocalizerOptions {
   /// Factor for "this corner does not exist" (the paper's phantom detection).
   double phantom_factor = 0.1;
   /// Factor for "these two corners do not exist" when two corners closer than short_corridor_m
-  /// turn opposite ways and together by less than the generalizer's min_corner_angle_deg: a
-  /// wiggle (swerving around people, a corridor shifted by a door frame), not two phantoms
-  /// (phantom_factor^2 = 0.01). 0.6: measured best of 0.1-1 on the Radish buildings.
+  /// together turn by less than the generalizer's min_corner_angle_deg (opposite turns that
+  /// cancel, or a gentle bend split in two): a wiggle (swerving around people, a corridor
+  /// shifted by a door frame), less unlikely than one phantom corner (phantom_factor, which the
+  /// pair cost before this option). 0.6: measured best of 0.1-1 on the Radish buildings.
   double wiggle_factor = 0.6;
   /// Metres: corridors shorter than this may be driven through inside one detected corner
   /// (chamfered corners, jogs), and two corners this close may be one junction (wide turns).
