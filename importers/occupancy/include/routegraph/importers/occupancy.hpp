@@ -95,8 +95,8 @@ struct OccupancyOptions {
   double band_clearance_percentile = 0.1;
   /// Room collapsing (off by default). A room is free space that the corridor network reaches
   /// only through doors, i.e. passages at most door_max_width_m wide: on the medial axis
-  /// without its door-narrow vertices, every region other than the one of longest skeleton
-  /// (the corridor network) that is at least room_min_width_m wide (its largest inscribed
+  /// without its door-narrow vertices, every region other than the one with the most doors
+  /// (then the longest skeleton: the corridor network) that is at least room_min_width_m wide (its largest inscribed
   /// circle) and has a door. Its skeleton is replaced by one node at the centre of its largest
   /// inscribed circle, joined in a straight line to each door (a room whose centre does not
   /// see a door in a straight line through free space is left as it is). Before spur pruning.
