@@ -6,6 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out}
 rg=${ROUTEGRAPH_BIN:-build/editor-cli/routegraph}
+data=${ROUTEGRAPH_SHARED_DATA:-../shared/data}
 mkdir -p "$out"
 report="$out/report.md"
 tmp_report=$(mktemp "$out/.report.XXXXXX")
@@ -42,7 +43,7 @@ trap 'rm -f "$tmp_report"' EXIT
   echo
   echo "Trace: [campus-drive.trace.csv](campus-drive.trace.csv); picture: [campus-drive.svg](campus-drive.svg)"
   echo
-  drives=${ROUTEGRAPH_SHARED_DATA:-../shared/data}/drives
+  drives=$data/drives
   if [ -f "$drives/csail-corrected.log.gz" ] && [ -f "$drives/mit-csail.clf" ]; then
     echo "## A real building: MIT CSAIL"
     echo
@@ -62,7 +63,6 @@ trap 'rm -f "$tmp_report"' EXIT
     echo "[csail-localizability.svg](csail-localizability.svg). docs/evaluation.md has all buildings."
     echo
   fi
-  data=${ROUTEGRAPH_SHARED_DATA:-../shared/data}
   if [ -f "$data/maps/gdc-2.yaml" ]; then
     echo "## A floor plan: the GDC floor's occupancy-grid map"
     echo
@@ -70,12 +70,8 @@ trap 'rm -f "$tmp_report"' EXIT
     echo "importer's quality report (docs/importers.md):"
     echo
     echo '```'
-    "$rg" --quiet import occupancy "$data/maps/gdc-2.yaml" -o "$out/gdc-2.rgx" --svg "$out/gdc-2.svg" \
-          --report-json "$out/gdc-2.import.json" --force
-    "$rg" info "$out/gdc-2.rgx" | head -n 4
-    "$rg" validate "$out/gdc-2.rgx" | grep 'checks run' || true
-    python3 -c 'import json,sys; q=json.load(open(sys.argv[1]))["quality"]; print("quality:", ", ".join(f"{k} {round(v, 3) if isinstance(v, float) else v}" for k, v in q.items() if v != ""))' \
-          "$out/gdc-2.import.json"
+    "$rg" import occupancy "$data/maps/gdc-2.yaml" -o "$out/gdc-2.rgx" --svg "$out/gdc-2.svg" \
+          --report-json "$out/gdc-2.import.json" --force | grep -E '^(nodes|corridors|total length|validation|quality):'
     echo '```'
     echo
     echo "Picture: [gdc-2.svg](gdc-2.svg); report: [gdc-2.import.json](gdc-2.import.json)"

@@ -20,7 +20,7 @@ if [ -n "$data" ] && [ -f "$data/drives/mit-csail.clf" ]; then
   [ -s "$out/csail-map.svg" ] && [ -s "$out/csail-check.json" ] || fail "no CSAIL check results"
 fi
 if [ -n "$data" ] && [ -f "$data/maps/gdc-2.yaml" ]; then
-  grep -q "^quality: .*passed True" "$report" || fail "the GDC occupancy import did not pass its quality check"
+  grep -q "^quality: .*passed true" "$report" || fail "the GDC occupancy import did not pass its quality check"
   [ -s "$out/gdc-2.svg" ] || fail "no GDC picture"
 fi
 if [ -n "$data" ] && [ -f "$data/osm/pickle-research-campus.osm" ]; then
