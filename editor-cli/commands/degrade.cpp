@@ -63,8 +63,9 @@ Registration register_degrade(CLI::App& app, const Context& context) {
                        "multiply every standard deviation of the error model (default 1; 0 = exact odometry)")
             ->check(CLI::NonNegativeNumber);
         sub.add_option("--turn-noise", o.turn_noise,
-                       "turn noise, deg per sqrt(deg turned) (default 1.5, the b21's: ~14 deg on a 90 deg turn; "
-                       "0.5: ~5 deg)")
+                       "turn noise, deg per sqrt(deg turned) (default " +
+                           format_fixed(simulation::paper_sized_error().turn_noise_sd_deg_per_sqrt_deg, 1) +
+                           ", the b21's: ~14 deg on a 90 deg turn; 0.5: ~5 deg)")
             ->check(CLI::NonNegativeNumber);
         sub.add_option("--beams", o.beams, "laser beams per CARMEN FLASER line, odd, -90..+90 deg (default 37)")
             ->check(CLI::Range(3, 1441))

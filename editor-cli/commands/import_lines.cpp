@@ -37,8 +37,8 @@ importers::SvgControlPoint parse_control(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos) throw UsageError("--control '" + text + "': expected X,Y=LAT,LON");
   const model::Vec2 svg = parse_xy(text.substr(0, eq), "--control X,Y");
-  const model::Vec2 geo = parse_xy(text.substr(eq + 1), "--control LAT,LON");
-  return {svg, geo.x(), geo.y()};
+  const std::vector<double> geo = parse_latlon(text.substr(eq + 1), "--control", "X,Y=LAT,LON", 0);
+  return {svg, geo[0], geo[1]};
 }
 
 Json counts_json(const std::map<std::string, std::size_t>& counts) {

@@ -22,7 +22,6 @@ struct ValidateOptions {
 // The first `limit` issues of every check (all if limit is 0), and how many of each were left out.
 std::vector<validation::Issue> first_per_check(const std::vector<validation::Issue>& issues, std::size_t limit,
                                                std::map<std::string, std::size_t>& left_out) {
-  if (limit == 0) return issues;
   std::map<std::string, std::size_t> shown;
   std::vector<validation::Issue> kept;
   for (const auto& issue : issues) {
@@ -104,7 +103,8 @@ int run_validate(const ValidateOptions& options, const Context& context) {
                     {"ambiguity", ambiguity ? ambiguity_json(*ambiguity, validation_options.ambiguity) : Json()}});
   } else {
     std::map<std::string, std::size_t> left_out;
-    print_issues(std::cout, first_per_check(report.issues, options.max_per_check, left_out));
+    if (options.max_per_check == 0) print_issues(std::cout, report.issues);
+    else print_issues(std::cout, first_per_check(report.issues, options.max_per_check, left_out));
     if (!context.quiet) {
       for (const auto& [check, count] : left_out)
         std::cout << "... " << counted(count, "more issue") << " of " << check << " not shown (--max-per-check 0 shows all)\n";

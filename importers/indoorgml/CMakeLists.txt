@@ -2,4 +2,4 @@
 rg_add_module(importers_indoorgml
   SOURCES src/indoorgml_reader.cpp src/indoorgml_lines.cpp
   PUBLIC_DEPS routegraph::importers_polylines routegraph::model
-  PRIVATE_DEPS routegraph::geo tinyxml2::tinyxml2)
+  PRIVATE_DEPS routegraph::geo routegraph::io tinyxml2::tinyxml2)

@@ -4,4 +4,4 @@
 rg_add_module(importers_svg
   SOURCES src/svg_syntax.cpp src/svg_path.cpp src/svg_shapes.cpp src/svg_placement.cpp src/svg_lines.cpp
   PUBLIC_DEPS routegraph::importers_polylines routegraph::model routegraph::geo
-  PRIVATE_DEPS tinyxml2::tinyxml2)
+  PRIVATE_DEPS routegraph::io tinyxml2::tinyxml2)

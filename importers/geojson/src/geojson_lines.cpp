@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "routegraph/error.hpp"
+#include "routegraph/io/formats.hpp"
 #include "routegraph/importers/wgs84_lines.hpp"
 
 namespace routegraph::importers {
@@ -191,12 +192,7 @@ GeojsonLinesImport parse_geojson_lines(std::string_view text, const std::string&
 }
 
 GeojsonLinesImport read_geojson_lines(const std::filesystem::path& path, const GeojsonLinesOptions& options) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path.string(), "cannot open file");
-  std::ostringstream text;
-  text << file.rdbuf();
-  if (file.bad()) throw InputError(path.string(), "read error");
-  return parse_geojson_lines(text.str(), path.string(), options);
+  return parse_geojson_lines(io::read_file(path), path.string(), options);
 }
 
 }  // namespace routegraph::importers

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "routegraph/error.hpp"
+#include "routegraph/io/formats.hpp"
 #include "routegraph/importers/indoorgml.hpp"
 
 namespace routegraph::importers {
@@ -217,11 +218,7 @@ IndoorNetwork parse_indoorgml_network(std::string_view text, const std::string& 
 }
 
 IndoorNetwork read_indoorgml_network(const std::filesystem::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path.string(), "cannot open the file");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return parse_indoorgml_network(text.str(), path.string());
+  return parse_indoorgml_network(io::read_file(path), path.string());
 }
 
 }  // namespace routegraph::importers

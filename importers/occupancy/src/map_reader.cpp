@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -74,10 +75,11 @@ const YamlValue& require_key(const std::map<std::string, YamlValue>& values, con
 }
 
 double parse_number(const YamlValue& value, const std::string& path, const std::string& key) {
-  const char* begin = value.text.c_str();
-  char* end = nullptr;
-  const double number = std::strtod(begin, &end);
-  if (end == begin || trim(end) != "" || !std::isfinite(number))
+  std::string_view token = text::trim(value.text);
+  if (!token.empty() && token.front() == '+') token.remove_prefix(1);  // from_chars takes no '+'
+  double number = 0.0;
+  const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), number);
+  if (token.empty() || error != std::errc() || end != token.data() + token.size() || !std::isfinite(number))
     throw InputError(path, value.line, key, key + " is not a number: '" + value.text + "'");
   return number;
 }

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "routegraph/error.hpp"
+#include "routegraph/io/formats.hpp"
 #include "svg_geometry.hpp"
 
 namespace routegraph::importers {
@@ -267,11 +268,7 @@ SvgDrawing parse_svg_shapes(std::string_view text, const std::string& source, co
 }
 
 SvgDrawing read_svg_shapes(const std::filesystem::path& path, const SvgReadOptions& options) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  if (!file) throw InputError(path.string(), "cannot open the file");
-  text << file.rdbuf();  // an empty file reads as empty text: the parser names that
-  return parse_svg_shapes(text.str(), path.string(), options);
+  return parse_svg_shapes(io::read_file(path), path.string(), options);  // the parser names an empty file
 }
 
 }  // namespace routegraph::importers
