@@ -110,6 +110,9 @@ QualityReport assess_quality(const model::Graph& graph, const OccupancyMap& map,
                              const std::vector<float>& clearance, const OccupancyOptions& options) {
   QualityReport report;
   const double res = cleaned.resolution_m;
+  // Widths are those left for the robot's centre (free space eroded by robot_radius_m); the
+  // clearance here is the cleaned map's, so the robot's radius is taken off it.
+  const double radius = options.robot_radius_m;
   double total_length = 0.0, free_length = 0.0, consistent_length = 0.0, band_length = 0.0;
   report.worst_free_share = 1.0;
   std::vector<std::vector<Vec2>> grid_polylines;
@@ -126,7 +129,7 @@ QualityReport assess_quality(const model::Graph& graph, const OccupancyMap& map,
       const bool free = cleaned.is_free_at(p);
       free_samples += free;
       at_line.push_back(clearance_at(cleaned, clearance, p));
-      band_samples += free && at_line.back() >= half_width - res;
+      band_samples += free && at_line.back() - radius >= half_width - res;
       sampled.push_back(free ? largest_clearance_near(cleaned, clearance, p, options.straighten_tolerance_m) : 0.0f);
     }
     const double share = samples.empty() ? 0.0 : double(free_samples) / samples.size();
@@ -135,13 +138,13 @@ QualityReport assess_quality(const model::Graph& graph, const OccupancyMap& map,
       report.worst_free_corridor = corridor.id;
     }
     std::nth_element(sampled.begin(), sampled.begin() + sampled.size() / 2, sampled.end());
-    const double passage = sampled.empty() ? 0.0 : sampled[sampled.size() / 2];
+    const double passage = sampled.empty() ? 0.0 : std::max(0.0, sampled[sampled.size() / 2] - radius);
     double room = passage;
     if (!at_line.empty()) {
       const auto nth = at_line.begin() + static_cast<std::ptrdiff_t>(
                                              std::floor(options.band_clearance_percentile * (at_line.size() - 1)));
       std::nth_element(at_line.begin(), nth, at_line.end());
-      room = std::min(passage, *nth);
+      room = std::min(passage, std::max(0.0, *nth - radius));
     }
     if (corridor.width) {
       const double tolerance = std::max(0.25 * *corridor.width, 4.0 * res);
@@ -168,7 +171,8 @@ QualityReport assess_quality(const model::Graph& graph, const OccupancyMap& map,
   for (std::size_t i = 0; i < graph.nodes.size(); ++i) report.components += components.find(i) == i;
   report.connected = report.components == 1;
 
-  const auto ridge = centre_cells(cleaned, clearance, options.min_width_m / 2.0, options.corridor_max_width_m / 2.0);
+  const auto ridge = centre_cells(cleaned, clearance, options.min_width_m / 2.0 + radius,
+                                  options.corridor_max_width_m / 2.0 + radius);
   const auto near = near_corridors(cleaned, grid_polylines, options.coverage_radius_m);
   std::size_t covered = 0;
   for (std::size_t cell : ridge) covered += near[cell];

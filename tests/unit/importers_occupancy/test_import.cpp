@@ -253,6 +253,21 @@ void import_real(const RealMap& expected) {
 TEST(OccupancyImport, GatesDellComplexFloor2) { import_real({"gdc-2.yaml", 80, 300, 450.0, 0.85}); }
 TEST(OccupancyImport, IntelResearchLab) { import_real({"intel.yaml", 200, 600, 700.0, 0.7}); }
 
+// With --robot-radius the widths are those left for the robot's centre, and the quality report
+// must judge them against the map less that radius (it once judged them against the whole
+// clearance: widths consistent 0.26, coverage 0.47 on intel with 0.3 m).
+TEST(OccupancyImport, QualityWithARobotRadiusJudgesTheErodedSpace) {
+  const std::filesystem::path yaml = std::filesystem::path(ROUTEGRAPH_SHARED_DATA) / "maps" / "intel.yaml";
+  if (!std::filesystem::exists(yaml)) GTEST_SKIP() << yaml << " is absent";
+  OccupancyOptions options;
+  options.robot_radius_m = 0.3;
+  const OccupancyImport result = import_occupancy(yaml.string(), options);
+  EXPECT_TRUE(result.quality.passed);
+  EXPECT_GE(result.quality.width_consistent_share, 0.9);  // measured 1.00
+  EXPECT_GE(result.quality.band_free_share, 0.95);        // measured 0.997
+  EXPECT_GE(result.quality.coverage, 0.7);                // measured 0.79
+}
+
 // CGAL breaks ties by memory address in places; the importer must not depend on that.
 TEST(OccupancyImport, SameMapSameGraphWithinOneProcess) {
   const std::filesystem::path yaml = std::filesystem::path(ROUTEGRAPH_SHARED_DATA) / "maps" / "intel.yaml";

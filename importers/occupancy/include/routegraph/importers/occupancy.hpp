@@ -129,7 +129,9 @@ struct FreeSpacePolygon {
 };
 
 /// Quality of the imported graph against the map, computed on the cleaned map (speckle
-/// removed, not eroded). Shares are in [0, 1].
+/// removed, not eroded): free share on the map itself; widths, band and corridor-like cells
+/// against its clearance less robot_radius_m (the widths are the robot centre's). Shares are
+/// in [0, 1].
 struct QualityReport {
   /// Length-weighted share of corridor samples (every quality_sample_step_m) on free cells,
   /// and the worst corridor's share. Required: worst >= 0.99.
