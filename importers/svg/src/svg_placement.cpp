@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "routegraph/error.hpp"
+#include "routegraph/text.hpp"
 #include "routegraph/geo/local_frame.hpp"
 
 namespace routegraph::importers {
@@ -56,8 +57,7 @@ void scale_from_marked_lengths(const SvgDrawing& drawing, const std::string& sou
 }  // namespace
 
 std::optional<double> svg_plain_number(std::string_view text) {
-  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
-  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
+  text = text::trim(text);
   if (!text.empty() && text.front() == '+') text.remove_prefix(1);
   double value = 0.0;
   const auto result = std::from_chars(text.data(), text.data() + text.size(), value);

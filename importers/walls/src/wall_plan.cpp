@@ -9,6 +9,7 @@
 #include <map>
 
 #include "routegraph/error.hpp"
+#include "routegraph/text.hpp"
 
 namespace routegraph::importers {
 namespace {
@@ -35,19 +36,10 @@ struct Element {
 // The value of a CSS property in a style attribute ("fill:none; stroke-width:2"), if there.
 std::optional<std::string> style_property(const std::string* style, const std::string& name) {
   if (!style) return std::nullopt;
-  std::size_t at = 0;
-  while (at < style->size()) {
-    const std::size_t end = std::min(style->find(';', at), style->size());
-    const std::string item = style->substr(at, end - at);
+  for (const std::string_view item : text::split_trimmed(*style, ';')) {
     const std::size_t colon = item.find(':');
-    if (colon != std::string::npos) {
-      auto trim = [](std::string text) {
-        const auto first = text.find_first_not_of(" \t\n\r"), last = text.find_last_not_of(" \t\n\r");
-        return first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
-      };
-      if (trim(item.substr(0, colon)) == name) return trim(item.substr(colon + 1));
-    }
-    at = end + 1;
+    if (colon != std::string_view::npos && text::trim(item.substr(0, colon)) == name)
+      return std::string(text::trim(item.substr(colon + 1)));
   }
   return std::nullopt;
 }
@@ -68,12 +60,8 @@ std::optional<std::string> presentation(const SvgShape& shape, const std::string
 bool has_class(const SvgShape& shape, const std::string& word) {
   const std::string* classes = svg_attribute(shape, "class");
   if (!classes) return false;
-  std::size_t at = 0;
-  while (at < classes->size()) {
-    const std::size_t end = std::min(classes->find(' ', at), classes->size());
-    if (classes->compare(at, end - at, word) == 0) return true;
-    at = end + 1;
-  }
+  for (const std::string_view item : text::split_trimmed(*classes, ' '))
+    if (item == word) return true;
   return false;
 }
 
