@@ -161,7 +161,7 @@ def main():
     if args.osmnx_only:
         start = time.monotonic()
         counts = osmnx_counts(args.osm, args.tags, args.consolidate, args.keep_all_components)
-        print(json.dumps(counts), f"({time.monotonic() - start:.2f} s after imports)")
+        print(json.dumps(counts), f"({time.monotonic() - start:.2f} s, importing osmnx included)")
         return
 
     tolerances = [float(t) for t in args.tolerances.split(",")]
