@@ -28,6 +28,7 @@ struct Run {
   evaluation::Evaluation all;
   std::optional<evaluation::Evaluation> after_kidnap;
   evaluation::CornerAccuracy corners;
+  evaluation::Calibration calibration;
   double start_t = 0.0;
 };
 
@@ -62,6 +63,7 @@ Run run(const CheckOptions& options, const model::Topology& topology, const Cont
   result.start_t = drive.samples.front().t;
   result.all = score(topology, result.trace, truth, per_sample);
   result.corners = evaluation::corner_accuracy(topology, result.all, result.trace.corner_times);
+  result.calibration = evaluation::calibration(result.all);
   if (std::isfinite(options.kidnap_at)) {
     localization::Trace after = result.trace;
     std::erase_if(after.rows, [&](const auto& row) { return row.t < result.start_t + options.kidnap_at; });
@@ -98,6 +100,17 @@ Json report_json(const CheckOptions& options, const Run& r) {
   json["error_across_m"] = stats_json(r.all.across);
   json["corners"] = Json{{"detected", r.corners.corners}, {"turns", r.corners.turns}, {"matched", r.corners.matched},
                          {"precision", r.corners.precision}, {"recall", r.corners.recall}};
+  Json bins = Json::array();
+  for (const auto& bin : r.calibration.bins)
+    bins.push_back(Json{{"lower", bin.lower},
+                        {"upper", bin.upper},
+                        {"samples", bin.samples},
+                        {"right", bin.right},
+                        {"share_right", std::isfinite(bin.share_right) ? Json(bin.share_right) : Json(nullptr)}});
+  json["calibration"] = Json{{"bins", bins},
+                             {"min_samples", r.calibration.min_samples},
+                             {"calibrated", r.calibration.calibrated},
+                             {"failing_bins", r.calibration.failing_bins}};
   if (r.after_kidnap) {
     Json kidnap = convergence_json(*r.after_kidnap);
     kidnap["at_s"] = options.kidnap_at;
@@ -130,6 +143,16 @@ void print_summary(const Run& r) {
             << "corners:              " << r.corners.corners << " detected, " << r.corners.turns << " turns driven, "
             << r.corners.matched << " matched (precision " << percent(r.corners.precision) << ", recall "
             << percent(r.corners.recall) << ")\n";
+  std::cout << "calibration:          " << (r.calibration.calibrated ? "calibrated" : "NOT calibrated")
+            << " (share right per confidence bin; judged with >= " << r.calibration.min_samples << " samples)\n";
+  for (const auto& bin : r.calibration.bins) {
+    if (bin.samples == 0) continue;
+    const bool failing = bin.samples >= r.calibration.min_samples && bin.share_right < bin.lower;
+    std::cout << "  confidence " << format_fixed(bin.lower, 1) << "-" << format_fixed(bin.upper, 1) << ": "
+              << bin.samples << " samples, " << percent(bin.share_right) << " right"
+              << (bin.samples < r.calibration.min_samples ? " (too few to judge)" : failing ? "  <- below the bin" : "")
+              << '\n';
+  }
   if (r.after_kidnap) {
     const auto& k = *r.after_kidnap;
     if (k.converged)

@@ -92,7 +92,9 @@ Evaluation score(const model::Topology& topology, const localization::Trace& tra
       s.along = error.dot(unit);
       s.across = unit.x() * error.y() - unit.y() * error.x();
       const bool same_corridor = on && e.corridor == on->corridor;
-      s.right = s.localized && (same_corridor || error.norm() <= options.position_tolerance_m);
+      s.estimate_right = same_corridor || error.norm() <= options.position_tolerance_m;
+      s.right = s.localized && s.estimate_right;
+      s.confidence = e.confidence;
     }
     result.rows.push_back(s);
   }
@@ -183,6 +185,29 @@ std::optional<model::CorridorPoint> truth_corridor(const model::Topology& topolo
     if (!best || q.distance < best->distance) best = model::CorridorPoint{c, q.offset, q.distance, q.point};
   }
   return best;
+}
+
+Calibration calibration(const Evaluation& evaluation, const CalibrationOptions& options) {
+  if (options.bins == 0) throw ContractError("calibration: at least one confidence bin is needed");
+  Calibration result;
+  result.min_samples = options.min_samples;
+  const double n = static_cast<double>(options.bins);
+  for (std::size_t b = 0; b < options.bins; ++b) result.bins.push_back({b / n, (b + 1) / n, 0, 0});
+  for (const RowScore& s : evaluation.rows) {
+    if (!s.has_estimate) continue;
+    const auto b = std::min(options.bins - 1, static_cast<std::size_t>(std::clamp(s.confidence, 0.0, 1.0) * n));
+    ++result.bins[b].samples;
+    result.bins[b].right += s.estimate_right ? 1 : 0;
+  }
+  for (CalibrationBin& bin : result.bins) {
+    if (bin.samples == 0) continue;
+    bin.share_right = static_cast<double>(bin.right) / static_cast<double>(bin.samples);
+    if (bin.samples >= options.min_samples && bin.share_right < bin.lower) {
+      result.calibrated = false;
+      result.failing_bins.push_back(bin.lower);
+    }
+  }
+  return result;
 }
 
 ErrorStats error_stats(std::span<const double> values) {

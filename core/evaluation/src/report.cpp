@@ -106,8 +106,52 @@ CornerAccuracy corner_accuracy(const model::Topology& topology, const Evaluation
   return result;
 }
 
+namespace {
+
+// The reliability diagram beside the error plot: per confidence bin (x) the share of right
+// estimates (y) as a bar, the bin's lower bound (the calibration criterion) as a thin step line;
+// bars of bins too small to judge are pale, failing ones red.
+void add_reliability_panel(std::string& out, const Calibration& calibration, double left, double top, double width,
+                           double height) {
+  char buffer[320];
+  const auto add = [&](const char* format, auto... values) {
+    std::snprintf(buffer, sizeof buffer, format, values...);
+    out += buffer;
+  };
+  const auto x_of = [&](double c) { return left + c * width; };
+  const auto y_of = [&](double share) { return top + (1.0 - share) * height; };
+  add("<g class=\"reliability\"><text x=\"%.1f\" y=\"%.1f\" font-size=\"12\">share right per confidence "
+      "(%s)</text>\n",
+      left, top - 12, calibration.calibrated ? "calibrated" : "NOT calibrated");
+  add("<g stroke=\"#888\" stroke-width=\"1\"><line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\"/>"
+      "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\"/></g>\n",
+      x_of(0), y_of(0), x_of(1), y_of(0), x_of(0), y_of(0), x_of(0), y_of(1));
+  for (int k = 0; k <= 4; ++k) {
+    add("<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">%d %%</text>\n", x_of(0) - 4, y_of(k / 4.0) + 4, 25 * k);
+    add("<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%.2g</text>\n", x_of(k / 4.0), y_of(0) + 16, k / 4.0);
+  }
+  std::string bound;
+  for (const CalibrationBin& bin : calibration.bins) {
+    std::snprintf(buffer, sizeof buffer, "%.1f,%.1f %.1f,%.1f ", x_of(bin.lower), y_of(bin.lower), x_of(bin.upper),
+                  y_of(bin.lower));
+    bound += buffer;
+    if (bin.samples == 0) continue;
+    const bool judged = bin.samples >= calibration.min_samples;
+    const char* fill = !judged ? "#d0d0d0" : bin.share_right < bin.lower ? "#d62728" : "#2ca02c";
+    add("<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"%s\"><title>confidence "
+        "%.1f-%.1f: %zu of %zu right</title></rect>\n",
+        x_of(bin.lower) + 1, y_of(bin.share_right), (bin.upper - bin.lower) * width - 2,
+        bin.share_right * height, fill, bin.lower, bin.upper, bin.right, bin.samples);
+  }
+  out += "<polyline fill=\"none\" stroke=\"#333\" stroke-width=\"0.8\" points=\"" + bound + "\"/>\n";
+  add("<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">confidence</text></g>\n", x_of(0.5), y_of(0) + 30);
+}
+
+}  // namespace
+
 std::string deviation_svg(const Evaluation& evaluation, const std::string& title, double mark_t) {
-  constexpr double kWidth = 960, kHeight = 320, kLeft = 60, kRight = 20, kTop = 36, kBottom = 40;
+  constexpr double kPanel = 300;  // the reliability diagram on the right
+  constexpr double kWidth = 960 + kPanel, kHeight = 320, kLeft = 60, kRight = 20 + kPanel, kTop = 36, kBottom = 40;
   std::string out;
   char buffer[256];
   const auto add = [&](const char* format, auto... values) {
@@ -180,7 +224,9 @@ std::string deviation_svg(const Evaluation& evaluation, const std::string& title
         x_of(mark_t), y_of(top), x_of(mark_t), y_of(0));
   add("<g font-size=\"11\"><text x=\"%.0f\" y=\"20\" fill=\"#2ca02c\">right</text><text x=\"%.0f\" y=\"20\" "
       "fill=\"#d62728\">confident but wrong</text><text x=\"%.0f\" y=\"20\" fill=\"#999\">not localized</text></g>\n",
-      kWidth - 330, kWidth - 280, kWidth - 150);
+      kWidth - kPanel - 330, kWidth - kPanel - 280, kWidth - kPanel - 150);
+  add_reliability_panel(out, calibration(evaluation), kWidth - kPanel + 50, kTop + 10, kPanel - 80,
+                        kHeight - kTop - kBottom - 20);
   out += "</svg>\n";
   return out;
 }

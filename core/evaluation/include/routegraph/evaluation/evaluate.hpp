@@ -55,6 +55,10 @@ struct RowScore {
   bool has_estimate = false;
   bool localized = false;       ///< the trace row counts as localized (confidence threshold)
   bool right = false;           ///< localized and (truth_corridor or within the position tolerance)
+  /// The estimate, whatever its confidence, is on truth_corridor or within the position
+  /// tolerance (the "right" of the calibration table; false without an estimate).
+  bool estimate_right = false;
+  double confidence = 0.0;      ///< [0, 1], the estimate's confidence (0 without an estimate)
   /// Metres, estimate minus truth, along / across (positive = left) the truth corridor's
   /// direction (else the estimate corridor's); NaN without an estimate.
   double along = std::numeric_limits<double>::quiet_NaN();
@@ -83,6 +87,36 @@ struct Evaluation {
   double share_confident_wrong = 0.0;   ///< [0, 1], all scored rows: localized but not right
   ErrorStats along, across;             ///< localized rows from `converged` on
 };
+
+/// One confidence bin of a reliability table: the scored rows whose estimate's confidence lies
+/// in [lower, upper) (the last bin includes 1), and how many of them were right.
+struct CalibrationBin {
+  double lower = 0.0, upper = 0.0;  ///< [0, 1]
+  std::size_t samples = 0;          ///< scored rows with an estimate in the bin
+  std::size_t right = 0;            ///< of them, RowScore::estimate_right
+  double share_right = std::numeric_limits<double>::quiet_NaN();  ///< right / samples; NaN if empty
+};
+
+struct CalibrationOptions {
+  std::size_t bins = 10;         ///< equal bins over [0, 1]; at least 1
+  /// Bins with fewer rows than this are reported but not judged (too few to say anything).
+  std::size_t min_samples = 30;
+};
+
+/// Whether confidence can be trusted: per bin the share of right estimates. Calibrated when in
+/// every bin with at least min_samples rows the share right is at least the bin's lower bound
+/// (a robot that says 0.7 is right at least 70 % of the time).
+struct Calibration {
+  std::vector<CalibrationBin> bins;
+  std::size_t min_samples = 0;
+  bool calibrated = true;
+  /// Lower bounds of the judged bins that fail; empty when calibrated.
+  std::vector<double> failing_bins;
+};
+
+/// The reliability table of an evaluation's rows (those with an estimate). Throws ContractError
+/// if options.bins is 0.
+Calibration calibration(const Evaluation& evaluation, const CalibrationOptions& options = {});
 
 /// Scores `trace` against a truth drive (poses in the graph's frame) paired by time: the truth
 /// is interpolated linearly at each row's t (heading along the shorter arc). Throws

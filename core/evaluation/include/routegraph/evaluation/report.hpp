@@ -43,7 +43,8 @@ CornerAccuracy corner_accuracy(const model::Topology& topology, const Evaluation
 /// SVG plot of the position error (metres) over time (seconds since the first scored row), or
 /// over true metres driven if Evaluation::timestamps_rounded: grey while not localized, green when right, red when confident but
 /// wrong; a dashed line at `mark_t` (seconds, e.g. a kidnap; at the first row at or after it
-/// on a distance axis), if finite.
+/// on a distance axis), if finite. On the right, the reliability diagram of calibration(evaluation):
+/// per confidence bin the share of right estimates against the bin's lower bound.
 std::string deviation_svg(const Evaluation& evaluation, const std::string& title, double mark_t);
 
 }  // namespace routegraph::evaluation
