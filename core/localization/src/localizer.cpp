@@ -50,23 +50,35 @@ class RouteLocalizer::Collector {
   std::vector<RouteLocalizer::Hypothesis> items_;
 };
 
-RouteLocalizer::RouteLocalizer(const model::Topology& topology, const LocalizerOptions& options)
-    : topology_(topology), options_(options), generalizer_(options.generalizer) {
-  if (topology.junction_count() == 0) throw ContractError("the route graph has no junctions to localize against");
+RouteLocalizer::RouteLocalizer(const model::Topology& graph, const LocalizerOptions& options_in)
+    : options_(options_in),
+      view_(std::make_unique<LocalizationView>(graph, options_.view)),
+      topology_(view_->topology()),
+      generalizer_(options_.generalizer) {
+  const LocalizerOptions& options = options_;
+  if (graph.junction_count() == 0) throw ContractError("the route graph has no junctions to localize against");
   const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   if (!positive(options.length.slope) || !positive(options.angle.slope) || !positive(options.short_corridor_m) ||
       !(options.background_mass > 0.0 && options.background_mass < 1.0) || options.max_chain < 1 ||
       !(options.prune_ratio >= 0.0 && options.prune_ratio < 1.0) || !(options.phantom_factor > 0.0) || !(options.wiggle_factor > 0.0) ||
-      !(options.missed_junction_factor > 0.0) || !(options.background_factor > 0.0))
+      !(options.missed_junction_factor > 0.0) || !(options.background_factor > 0.0) ||
+      !(options.unexplained_factor >= 0.0 && options.unexplained_factor <= 1.0) ||
+      !(options.unexplained_prior >= 0.0 && options.unexplained_prior < 1.0) ||
+      !(options.unexplained_min >= 0.0 && options.unexplained_min <= options.unexplained_prior))
     throw ContractError("localizer options out of range (see localizer.hpp)");
-  scratch_.assign(topology.junctions().size(), kNone);
+  scratch_.assign(topology_.junctions().size(), kNone);
   reset();
+}
+
+RouteLocalizer::Belief RouteLocalizer::uniform() const {
+  const double unexplained = options_.unexplained_factor > 0.0 ? options_.unexplained_prior : 0.0;
+  return Belief{{}, (1.0 - unexplained) / static_cast<double>(topology_.junctions().size()), unexplained};
 }
 
 void RouteLocalizer::reset() {
   generalizer_ = RouteGeneralizer(options_.generalizer);
   committed_ = 0;
-  last_ = Belief{{}, 1.0 / static_cast<double>(topology_.junctions().size())};
+  last_ = uniform();
   previous_ = last_;
   tentative_corners_ = static_cast<std::size_t>(-1);
 }
@@ -105,6 +117,7 @@ RouteLocalizer::Belief RouteLocalizer::step(const Belief& last, const Belief* pr
               wiggle ? corner.before_m : 0.0);
   }
   Belief result = collector.finish(last.background * options_.background_factor);
+  result.unexplained = last.unexplained * options_.unexplained_factor;
   normalise(result);
   return result;
 }
@@ -213,19 +226,29 @@ void RouteLocalizer::normalise(Belief& belief) const {
   double active = 0.0;
   for (const Hypothesis& h : belief.active) active += h.weight;
   const double rest = static_cast<double>(n - belief.active.size());  // junctions on the background
-  const double total = active + belief.background * rest;
+  const double total = active + belief.background * rest + belief.unexplained;
   if (!(total > 0.0) || !std::isfinite(total)) {  // nothing explains the drive: start over
-    belief = Belief{{}, 1.0 / static_cast<double>(n)};
+    belief = uniform();
     return;
   }
   for (Hypothesis& h : belief.active) h.weight /= total;
   belief.background /= total;
   active /= total;
+  belief.unexplained /= total;
+  // "Not explained" never vanishes, so that it can grow back within a few corners.
+  if (options_.unexplained_factor > 0.0 && belief.unexplained < options_.unexplained_min) {
+    const double scale = (1.0 - options_.unexplained_min) / (1.0 - belief.unexplained);
+    for (Hypothesis& h : belief.active) h.weight *= scale;
+    belief.background *= scale;
+    active *= scale;
+    belief.unexplained = options_.unexplained_min;
+  }
   // Keep the background's share at least background_mass, so that nothing is ever zero and
   // the belief can move (kidnapped robot).
   if (rest > 0.0 && belief.background * rest < options_.background_mass && active > 0.0) {
     belief.background = options_.background_mass / rest;
-    for (Hypothesis& h : belief.active) h.weight *= (1.0 - options_.background_mass) / active;
+    const double keep = std::max(0.0, 1.0 - options_.background_mass - belief.unexplained);
+    for (Hypothesis& h : belief.active) h.weight *= keep / active;
   } else if (rest == 0.0) {
     belief.background = options_.background_mass / static_cast<double>(n);  // not part of the sum
   }
@@ -250,13 +273,13 @@ const RouteLocalizer::Belief& RouteLocalizer::tentative() const {
   return tentative_;
 }
 
-std::vector<RouteLocalizer::Weighted> RouteLocalizer::place_hypotheses() const {
+const std::vector<RouteLocalizer::Weighted>& RouteLocalizer::place_hypotheses() const {
   const Belief& belief = tentative();
   const auto current = generalizer_.current();
   const double driven = current && !current->first ? current->length_m : 0.0;
   const double delay = corner_delay();
-  std::vector<Weighted> places;
-  places.reserve(belief.active.size());
+  std::vector<Weighted>& places = places_;  // reused: no allocation per sample once grown
+  places.clear();
   const auto place = [&](JunctionIndex j, double offset, double weight, bool known) {
     const model::Junction& junction = topology_.junction(j);
     const double length = topology_.corridor(junction.out).length;
@@ -273,8 +296,8 @@ std::vector<RouteLocalizer::Weighted> RouteLocalizer::place_hypotheses() const {
   };
   for (const Hypothesis& h : belief.active)
     walk(h.junction, h.entry + driven, h.weight, h.entry_known, delay, 64, place);
-  std::sort(places.begin(), places.end(), [](const Weighted& a, const Weighted& b) { return a.weight > b.weight; });
-  double total = belief.background * static_cast<double>(topology_.junctions().size() - belief.active.size());
+  double total = belief.background * static_cast<double>(topology_.junctions().size() - belief.active.size()) +
+                 belief.unexplained;
   for (const Weighted& w : places) total += w.weight;
   for (Weighted& w : places) w.estimate.confidence = total > 0.0 ? w.weight / total : 0.0;
   return places;
@@ -290,20 +313,27 @@ double RouteLocalizer::heading_at(const Estimate& e) const {
 std::vector<Estimate> RouteLocalizer::alternatives(std::size_t k) const {
   std::vector<Estimate> result;
   if (k == 0 || committed_ < 2) return result;
-  const std::vector<Weighted> places = place_hypotheses();
-  std::vector<bool> taken(places.size(), false);
-  std::vector<double> headings(places.size(), std::numeric_limits<double>::quiet_NaN());  // once each
+  const std::vector<Weighted>& places = place_hypotheses();
+  // Unsorted: each place starts at the strongest hypothesis not yet taken (k passes over the
+  // hypotheses instead of sorting them all per sample).
+  std::vector<char>& taken = taken_;
+  taken.assign(places.size(), 0);
+  std::vector<double>& headings = headings_;
+  headings.assign(places.size(), std::numeric_limits<double>::quiet_NaN());  // once each
   const auto heading_of = [&](std::size_t m) {
     if (std::isnan(headings[m])) headings[m] = heading_at(places[m].estimate);
     return headings[m];
   };
-  for (std::size_t i = 0; i < places.size() && result.size() < k; ++i) {
-    if (taken[i]) continue;
+  while (result.size() < k) {
+    std::size_t i = places.size();
+    for (std::size_t m = 0; m < places.size(); ++m)
+      if (!taken[m] && (i == places.size() || places[m].weight > places[i].weight)) i = m;
+    if (i == places.size()) break;
     Estimate best = places[i].estimate;
     double confidence = 0.0;
     model::Vec2 weighted_position(0.0, 0.0);
     const double best_heading = heading_of(i);
-    for (std::size_t m = i; m < places.size(); ++m) {
+    for (std::size_t m = 0; m < places.size(); ++m) {
       const Estimate& other = places[m].estimate;
       if (taken[m] || best.offset_known != other.offset_known) continue;
       if (best.offset_known) {
@@ -314,13 +344,20 @@ std::vector<Estimate> RouteLocalizer::alternatives(std::size_t k) const {
       } else if (other.corridor != best.corridor) {
         continue;
       }
-      taken[m] = true;
+      taken[m] = 1;
       confidence += other.confidence;
       weighted_position += other.confidence * other.position;
     }
     // The place's expected position; corridor and offset stay the strongest hypothesis's.
     if (best.offset_known && confidence > 0.0) best.position = weighted_position / confidence;
     best.confidence = std::min(1.0, confidence);
+    if (!view_->identity()) {  // back onto the graph the caller gave
+      const auto original = view_->to_original(best.corridor, best.offset, topology_.point_at(best.corridor, best.offset));
+      best.corridor = original.corridor;
+      best.offset = original.offset;
+      best.junction = kNone;
+      if (!best.offset_known) best.position = view_->original().point_at(best.corridor, best.offset);
+    }
     result.push_back(best);
   }
   std::stable_sort(result.begin(), result.end(),

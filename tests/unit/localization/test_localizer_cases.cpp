@@ -233,15 +233,19 @@ TEST(RouteLocalizerCases, NoHypothesisEverDropsToZero) {
   localization::RouteLocalizer localizer(topology);
   for (const auto& sample : sim.drive.samples) localizer.add(sample);
   ASSERT_GT(localizer.corners_used(), 10u);
-  double sum = 0.0;
-  for (model::JunctionIndex j = 0; j < topology.junctions().size(); ++j) {
+  // belief() indexes the junctions of the graph the corners are matched against (the view);
+  // with "not explained" they sum to one.
+  const model::Topology& view = localizer.view();
+  double sum = localizer.unexplained();
+  EXPECT_GT(localizer.unexplained(), 0.0);
+  for (model::JunctionIndex j = 0; j < view.junctions().size(); ++j) {
     const double b = localizer.belief(j);
-    EXPECT_GT(b, 0.0) << topology.junction_label(j);
+    EXPECT_GT(b, 0.0) << view.junction_label(j);
     sum += b;
   }
   EXPECT_NEAR(sum, 1.0, 1e-9);
   // Converged: a few hypotheses carry nearly all of the belief.
-  EXPECT_LT(localizer.active_hypotheses(), topology.junctions().size() / 2);
+  EXPECT_LT(localizer.active_hypotheses(), view.junctions().size() / 2);
 }
 
 TEST(RouteLocalizerCases, AlternativesAreDistinctAndOrdered) {

@@ -8,11 +8,13 @@
 // graph (directed corridor + offset) and in the graph's local metric frame.
 #include <cmath>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "routegraph/drives/drive.hpp"
 #include "routegraph/localization/generalizer.hpp"
+#include "routegraph/localization/view.hpp"
 #include "routegraph/model/topology.hpp"
 
 namespace routegraph::localization {
@@ -27,6 +29,10 @@ struct Sigmoid {
 
 struct LocalizerOptions {
   GeneralizerOptions generalizer;
+  /// The coarser view of the graph that corners are matched against (view.hpp): door spurs,
+  /// pillar bubbles, knots and straight-through nodes removed. Estimates are always on the
+  /// graph given to the localizer.
+  ViewOptions view;
   /// On delta d = max(0, |d - l| - length_slack_m) / l (relative length error of a corridor).
   Sigmoid length{0.30, 0.06};
   /// Metres subtracted from |d - l| first: where the generalizer places a corner is uncertain by
@@ -69,6 +75,19 @@ struct LocalizerOptions {
   /// Per corner, the uniform background explains a corner this well (keeps it from growing
   /// against hypotheses that keep matching).
   double background_factor = 0.1;
+  /// Per corner, the "this drive is not explained by the graph" alternative explains a corner
+  /// this well (a corner of a part the graph lacks, a graph drawn differently from what the
+  /// robot perceives). It is one more hypothesis besides the junctions and takes part in every
+  /// confidence: while the hypotheses on the graph fit the corners worse than this, it grows
+  /// and none of them can become confident, so a robot on a graph that does not match its drive
+  /// knows that it does not know. 0 switches it off. 0.6 (measured, docs/localization.md):
+  /// higher values made the robot unsure on long halls past many side corridors, where the true
+  /// hypothesis pays the missed-junction factor at every one.
+  double unexplained_factor = 0.6;
+  /// Its share of the belief at the start (about one junction's) and at least ever after, so
+  /// that it can grow back within a few corners once the drive leaves what the graph explains.
+  double unexplained_prior = 1e-3;
+  double unexplained_min = 1e-3;
   /// Hypotheses below this fraction of the best one are dropped (cost after convergence).
   double prune_ratio = 1e-5;
   /// Confidence at or above which an estimate counts as localized.
@@ -82,8 +101,9 @@ struct LocalizerOptions {
 
 /// Where the robot is believed to be.
 struct Estimate {
-  model::DirectedIndex corridor = model::kNone;  ///< directed corridor
-  model::JunctionIndex junction = model::kNone;  ///< how it was entered
+  model::DirectedIndex corridor = model::kNone;  ///< directed corridor of the localizer's graph
+  /// How it was entered: a junction of view() (kNone when the view is not the graph itself).
+  model::JunctionIndex junction = model::kNone;
   double offset = 0.0;       ///< metres from the corridor's start, clamped to [0, length]
   bool offset_known = true;  ///< false: the corridor is believed but not where on it
   /// Metres, graph's local frame: the belief-weighted mean position of the hypotheses that make
@@ -111,15 +131,21 @@ class RouteLocalizer {
   void reset();
 
   const RouteGeneralizer& generalizer() const { return generalizer_; }
+  /// The topology that corners are matched against: LocalizerOptions::view of the graph given
+  /// (that graph itself when the view changes nothing). belief() indexes its junctions.
+  const model::Topology& view() const { return topology_; }
   /// Corners taken into the belief so far.
   std::size_t corners_used() const { return committed_; }
   /// Explicit hypotheses in the last committed belief (the rest is the uniform background).
   std::size_t active_hypotheses() const { return last_.active.size(); }
   const LocalizerOptions& options() const { return options_; }
-  /// Belief in junction j after the last confirmed corner (explicit hypothesis or the uniform
-  /// background): > 0 for every junction, summing to 1 over all junctions. Linear in the
-  /// number of explicit hypotheses.
+  /// Belief in junction j of view() after the last confirmed corner (explicit hypothesis or the uniform
+  /// background): > 0 for every junction; the junctions' beliefs and unexplained() sum to 1.
+  /// Linear in the number of explicit hypotheses.
   double belief(model::JunctionIndex j) const;
+  /// Share of the belief (after the last confirmed corner) on "the graph does not explain the
+  /// drive", in [0, 1); 0 with unexplained_factor 0.
+  double unexplained() const { return last_.unexplained; }
 
   struct Hypothesis {
     model::JunctionIndex junction = 0;
@@ -130,6 +156,7 @@ class RouteLocalizer {
   struct Belief {
     std::vector<Hypothesis> active;
     double background = 0.0;   ///< weight of every junction not in `active`
+    double unexplained = 0.0;  ///< weight of "the graph does not explain the drive"
   };
 
  private:
@@ -150,13 +177,18 @@ class RouteLocalizer {
   double corner_delay() const;
   double heading_at(const Estimate& e) const;  // degrees, direction of travel at the estimate
   void normalise(Belief& belief) const;
+  Belief uniform() const;  // the start: uniform over the junctions, unexplained_prior on "not explained"
   void commit_confirmed_corners();
   const Belief& tentative() const;
   struct Weighted { Estimate estimate; double weight; };
-  std::vector<Weighted> place_hypotheses() const;
+  const std::vector<Weighted>& place_hypotheses() const;  // in places_
+  mutable std::vector<Weighted> places_;
+  mutable std::vector<char> taken_;
+  mutable std::vector<double> headings_;
 
-  const model::Topology& topology_;
   LocalizerOptions options_;
+  std::unique_ptr<LocalizationView> view_;  // before topology_, which refers to its topology
+  const model::Topology& topology_;
   RouteGeneralizer generalizer_;
   std::size_t committed_ = 0;  // confirmed corners taken into the belief
   Belief last_, previous_;     // beliefs after the last two of them
