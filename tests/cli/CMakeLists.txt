@@ -23,3 +23,10 @@ add_test(NAME cli.main-job
          COMMAND ${BASH_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/main-job-test.sh $<TARGET_FILE:routegraph>
                  ${CMAKE_CURRENT_BINARY_DIR}/main-job-out)
 set_tests_properties(cli.main-job PROPERTIES LABELS cli TIMEOUT 300)
+
+# The independent-graph matrix's visible rows (scripts/evaluate-independent.sh): never confident
+# while wrong on graphs not made from the drive; the trajectory baseline still localizes.
+add_test(NAME cli.independent-graphs
+         COMMAND ${BASH_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/independent-graphs-test.sh $<TARGET_FILE:routegraph>
+                 ${CMAKE_CURRENT_BINARY_DIR}/independent-graphs-out)
+set_tests_properties(cli.independent-graphs PROPERTIES LABELS cli TIMEOUT 900)
