@@ -1,3 +1,3 @@
 rg_add_module(localization
-  SOURCES src/generalizer.cpp src/width_estimator.cpp src/localizer.cpp src/trace.cpp
-  PUBLIC_DEPS routegraph::drives routegraph::model)
+  SOURCES src/localizer.cpp src/trace.cpp
+  PUBLIC_DEPS routegraph::corners routegraph::drives routegraph::model)

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "routegraph/localization/generalizer.hpp"
+#include "routegraph/corners/generalizer.hpp"
 
 #include "routegraph/error.hpp"
 #include "routegraph/model/simplify.hpp"

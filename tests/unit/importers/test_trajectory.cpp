@@ -13,7 +13,7 @@
 #include "routegraph/drives/reader.hpp"
 #include "routegraph/error.hpp"
 #include "routegraph/importers/trajectory.hpp"
-#include "routegraph/localization/generalizer.hpp"
+#include "routegraph/corners/generalizer.hpp"
 #include "routegraph/model/topology.hpp"
 #include "routegraph/validation/validate.hpp"
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "routegraph/drives/drive.hpp"
-#include "routegraph/localization/generalizer.hpp"
+#include "routegraph/corners/generalizer.hpp"
 #include "routegraph/model/topology.hpp"
 
 namespace routegraph::localization {

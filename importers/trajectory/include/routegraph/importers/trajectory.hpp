@@ -32,7 +32,7 @@
 #include <string>
 
 #include "routegraph/drives/drive.hpp"
-#include "routegraph/localization/generalizer.hpp"
+#include "routegraph/corners/generalizer.hpp"
 #include "routegraph/model/graph.hpp"
 
 namespace routegraph::importers {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "routegraph/error.hpp"
-#include "routegraph/localization/generalizer.hpp"
+#include "routegraph/corners/generalizer.hpp"
 
 namespace routegraph::localization {
 namespace {

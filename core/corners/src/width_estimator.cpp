@@ -2,7 +2,7 @@
 #include <cmath>
 
 #include "routegraph/error.hpp"
-#include "routegraph/localization/corridor_width.hpp"
+#include "routegraph/corners/corridor_width.hpp"
 
 namespace routegraph::localization {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "routegraph/drives/reader.hpp"
-#include "routegraph/localization/generalizer.hpp"
+#include "routegraph/corners/generalizer.hpp"
 
 namespace routegraph::localization {
 namespace {

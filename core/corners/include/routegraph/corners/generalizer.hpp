@@ -30,7 +30,7 @@
 #include <vector>
 
 #include "routegraph/drives/drive.hpp"
-#include "routegraph/localization/corridor_width.hpp"
+#include "routegraph/corners/corridor_width.hpp"
 
 namespace routegraph::localization {
 

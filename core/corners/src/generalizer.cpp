@@ -1,4 +1,4 @@
-#include "routegraph/localization/generalizer.hpp"
+#include "routegraph/corners/generalizer.hpp"
 
 #include <algorithm>
 #include <cmath>
