@@ -3,4 +3,4 @@
 rg_add_module(importers_geojson
   SOURCES src/geojson_lines.cpp
   PUBLIC_DEPS routegraph::importers_polylines routegraph::model
-  PRIVATE_DEPS routegraph::importers_osm routegraph::geo routegraph::io nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS routegraph::geo routegraph::io nlohmann_json::nlohmann_json)

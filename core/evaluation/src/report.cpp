@@ -5,11 +5,11 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
-#include <numbers>
 #include <sstream>
 
 #include "routegraph/drives/reader.hpp"
 #include "routegraph/error.hpp"
+#include "routegraph/model/planar.hpp"
 
 namespace routegraph::evaluation {
 namespace {
@@ -54,8 +54,6 @@ struct Turn {
   model::Vec2 where;
 };
 
-double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
-
 }  // namespace
 
 drives::Drive read_truth(const std::filesystem::path& path) {
@@ -76,7 +74,7 @@ CornerAccuracy corner_accuracy(const model::Topology& topology, const Evaluation
       const auto& to = topology.corridor(c);
       if (from.reverse == c) {
         turns.push_back({row.t, {row.truth.x, row.truth.y}});
-      } else if (std::abs(degrees(model::wrap_angle(to.start_heading - from.end_heading))) >= options.min_turn_deg) {
+      } else if (std::abs(model::rad_to_deg(model::wrap_angle(to.start_heading - from.end_heading))) >= options.min_turn_deg) {
         turns.push_back({row.t, topology.node_position(to.from)});
       }
     }

@@ -3,18 +3,9 @@
 #include <algorithm>
 #include <utility>
 
+#include "routegraph/model/planar.hpp"
+
 namespace routegraph::model {
-namespace {
-
-double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double length2 = d.squaredNorm();
-  const double t = length2 > 0.0 ? std::clamp((p - a).dot(d) / length2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * d)).norm();
-}
-
-}  // namespace
-
 std::vector<std::size_t> douglas_peucker(std::span<const Vec2> points, double tolerance, const SplitTest& must_split) {
   if (points.empty()) return {};
   std::vector<bool> keep(points.size(), false);
@@ -27,7 +18,7 @@ std::vector<std::size_t> douglas_peucker(std::span<const Vec2> points, double to
     double worst = -1.0;
     std::size_t at = first;
     for (std::size_t i = first + 1; i < last; ++i) {
-      const double d = distance_to_segment(points[i], points[first], points[last]);
+      const double d = segment_distance(points[i], points[first], points[last]);
       if (d > worst) worst = d, at = i;
     }
     if (worst <= tolerance && !(must_split && must_split(first, last))) continue;

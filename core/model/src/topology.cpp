@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "routegraph/error.hpp"
+#include "routegraph/model/planar.hpp"
 
 namespace routegraph::model {
 namespace {
@@ -65,33 +66,7 @@ std::span<const std::uint32_t> csr_row(const std::vector<std::uint32_t>& offsets
   return {list.data() + offsets[key], list.data() + offsets[key + 1]};
 }
 
-// Closest point to p on segment ab; returns parameter t in [0, 1].
-double project(const Vec2& a, const Vec2& b, const Vec2& p) {
-  const Vec2 d = b - a;
-  const double len2 = d.squaredNorm();
-  if (len2 == 0.0) return 0.0;
-  return std::clamp((p - a).dot(d) / len2, 0.0, 1.0);
-}
-
 }  // namespace
-
-double wrap_angle(double radians) {
-  constexpr double kFullTurn = 2.0 * std::numbers::pi;
-  double a;
-  if (std::abs(radians) <= kFullTurn) {
-    // The same value as std::remainder(radians, kFullTurn), several times faster (junction
-    // angles and the localizer's angle fits call this millions of times): the quotient rounds
-    // to 0 or +-1 (ties to even: 0), and radians -+ kFullTurn is exact (Sterbenz lemma).
-    if (radians > 0.5 * kFullTurn) a = radians - kFullTurn;
-    else if (radians < -0.5 * kFullTurn) a = radians + kFullTurn;
-    else a = radians;
-    if (a == 0.0) a = std::copysign(0.0, radians);  // IEEE remainder: a zero takes the sign of x
-  } else {
-    a = std::remainder(radians, kFullTurn);  // [-pi, pi]; NaN for NaN and infinities
-  }
-  if (a <= -std::numbers::pi) a += kFullTurn;
-  return a;
-}
 
 Topology::Topology(const Graph& graph) {
   const auto node_id_of = [this](std::uint32_t n) -> const std::string& { return node_ids_[n]; };
@@ -193,7 +168,7 @@ Topology::Topology(const Graph& graph) {
         const DirectedIndex out = out_list_[o];
         if (!joins(in, out)) continue;
         const double turn = wrap_angle(start_heading[out] - end_heading[in]);
-        junctions_.push_back(Junction{in, out, n, turn * 180.0 / std::numbers::pi, length[out], false});
+        junctions_.push_back(Junction{in, out, n, rad_to_deg(turn), length[out], false});
       }
     }
   }
@@ -250,7 +225,7 @@ std::optional<CorridorPoint> Topology::nearest_corridor(const Vec2& p) const {
     for (std::size_t k = 1; k < corridor.polyline.size(); ++k) {
       const Vec2& a = corridor.polyline[k - 1];
       const Vec2& b = corridor.polyline[k];
-      const double t = project(a, b, p);
+      const double t = project_param(p, a, b);
       const Vec2 q = a + t * (b - a);
       const double distance = (q - p).norm();
       if (!best || distance < best->distance) best = CorridorPoint{c, along + t * (b - a).norm(), distance, q};

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "routegraph/error.hpp"
+#include "routegraph/model/planar.hpp"
 
 namespace routegraph::validation {
 namespace {
@@ -21,13 +22,8 @@ PairKey pair_key(JunctionIndex a, JunctionIndex b) {
 JunctionIndex first_of(PairKey key) { return static_cast<JunctionIndex>(key >> 32); }
 JunctionIndex second_of(PairKey key) { return static_cast<JunctionIndex>(key & 0xffffffffu); }
 
-double angle_difference_deg(double a, double b) {
-  const double d = std::fabs(a - b);
-  return d > 180.0 ? 360.0 - d : d;  // turn angles wrap at +-180
-}
-
 bool signatures_match(const model::Junction& a, const model::Junction& b, const AmbiguityOptions& options) {
-  return angle_difference_deg(a.angle_deg, b.angle_deg) <= options.angle_tolerance_deg &&
+  return model::angle_difference_deg(a.angle_deg, b.angle_deg) <= options.angle_tolerance_deg &&
          std::fabs(a.out_length - b.out_length) <= options.length_tolerance_ratio * std::max(a.out_length, b.out_length);
 }
 

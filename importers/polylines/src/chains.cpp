@@ -2,7 +2,6 @@
 // vertices, shared by overlapping lines), chains between junction vertices, and their
 // straightening at bends and by Douglas-Peucker.
 #include <algorithm>
-#include <numbers>
 #include <unordered_map>
 
 #include "internal.hpp"
@@ -10,18 +9,6 @@
 #include "routegraph/model/simplify.hpp"
 
 namespace routegraph::importers::detail {
-
-double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double squared = d.squaredNorm();
-  const double t = squared > 0.0 ? std::clamp((p - a).dot(d) / squared, 0.0, 1.0) : 0.0;
-  return (a + t * d - p).norm();
-}
-
-double turn_deg(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const Vec2 in = b - a, out = c - b;
-  return std::abs(std::atan2(in.x() * out.y() - in.y() * out.x(), in.dot(out))) * 180.0 / std::numbers::pi;
-}
 
 std::vector<std::uint32_t> merge_lines(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
   std::vector<std::uint32_t> result;
@@ -158,7 +145,7 @@ std::vector<std::size_t> straighten(const Chain& chain, const std::vector<Vec2>&
   auto at = [&](std::size_t i) -> const Vec2& { return positions[v[i]]; };
   std::vector<std::size_t> bends{0};
   for (std::size_t i = 1; i + 1 < v.size(); ++i)
-    if (turn_deg(at(i - 1), at(i), at(i + 1)) > bend_threshold_deg) bends.push_back(i);
+    if (model::turn_deg(at(i - 1), at(i), at(i + 1)) > bend_threshold_deg) bends.push_back(i);
   bends.push_back(v.size() - 1);
 
   std::vector<std::size_t> splits{0};

@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "internal.hpp"
+#include "routegraph/model/disjoint_sets.hpp"
 #include "routegraph/geometry/intersect.hpp"
 #include "spatial_grid.hpp"
 
@@ -29,19 +30,6 @@ struct Incidence {
   }
   std::uint32_t degree(std::uint32_t n) const { return offsets[n + 1] - offsets[n]; }
   std::uint32_t at(std::uint32_t n, std::uint32_t k) const { return corridors[offsets[n] + k]; }
-};
-
-struct Forest {
-  std::vector<std::uint32_t> parent;
-  explicit Forest(std::size_t size) : parent(size) { std::iota(parent.begin(), parent.end(), 0u); }
-  std::uint32_t find(std::uint32_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
 };
 
 std::uint32_t other_end(const WorkCorridor& c, std::uint32_t n) { return c.from == n ? c.to : c.from; }
@@ -94,14 +82,14 @@ std::size_t consolidate(WorkGraph& graph, double tolerance_m) {
   std::vector<std::uint32_t> junctions;
   for (std::uint32_t n = 0; n < graph.nodes.size(); ++n)
     if (graph.nodes[n].alive && incidence.degree(n) >= 3) junctions.push_back(n), grid.insert(graph.nodes[n].position, n);
-  Forest forest(graph.nodes.size());
+  model::DisjointSets forest(graph.nodes.size());  // a cluster's representative: its lowest node
   for (std::uint32_t n : junctions)
     grid.near(graph.nodes[n].position, tolerance_m, [&](std::uint32_t m) {
       if (m != n && (graph.nodes[m].position - graph.nodes[n].position).norm() < tolerance_m &&
           !levels_conflict(graph.nodes[m].level, graph.nodes[n].level))
-        forest.unite(m, n);
+        forest.unite_lowest(m, n);
     });
-  std::map<std::uint32_t, std::vector<std::uint32_t>> clusters;
+  std::map<std::size_t, std::vector<std::uint32_t>> clusters;
   for (std::uint32_t n : junctions) clusters[forest.find(n)].push_back(n);
   std::vector<std::vector<std::uint32_t>> groups;
   std::vector<Vec2> centroids;
@@ -254,13 +242,13 @@ void dissolve_straight_nodes(WorkGraph& graph, double bend_threshold_deg, double
         against != (c2_forward ? c2.attributes.backward : c2.attributes.forward))
       continue;
     const Vec2 &pa = graph.nodes[a].position, &pn = graph.nodes[n].position, &pb = graph.nodes[b].position;
-    if (turn_deg(pa, pn, pb) > bend_threshold_deg) continue;
+    if (model::turn_deg(pa, pn, pb) > bend_threshold_deg) continue;
     std::vector<Vec2> shape = c1.shape;
     if (!c1_forward) std::reverse(shape.begin(), shape.end());
     shape.push_back(pn);
     if (c2_forward) shape.insert(shape.end(), c2.shape.begin(), c2.shape.end());
     else shape.insert(shape.end(), c2.shape.rbegin(), c2.shape.rend());
-    if (std::any_of(shape.begin(), shape.end(), [&](const Vec2& p) { return distance_to_segment(p, pa, pb) > tolerance_m; }))
+    if (std::any_of(shape.begin(), shape.end(), [&](const Vec2& p) { return model::segment_distance(p, pa, pb) > tolerance_m; }))
       continue;
     c1.from = a;
     c1.to = b;
@@ -296,11 +284,11 @@ void merge_duplicates(WorkGraph& graph) {
 }
 
 std::size_t keep_largest(WorkGraph& graph) {
-  Forest forest(graph.nodes.size());
+  model::DisjointSets forest(graph.nodes.size());  // a component's representative: its lowest node
   std::vector<char> used(graph.nodes.size(), 0);
   for (const WorkCorridor& c : graph.corridors)
-    if (c.alive) forest.unite(c.from, c.to), used[c.from] = used[c.to] = 1;
-  std::unordered_map<std::uint32_t, std::size_t> size;
+    if (c.alive) forest.unite_lowest(c.from, c.to), used[c.from] = used[c.to] = 1;
+  std::unordered_map<std::size_t, std::size_t> size;
   for (std::uint32_t n = 0; n < graph.nodes.size(); ++n)
     if (used[n]) ++size[forest.find(n)];
   // Largest by node count; ties go to the component seen first (lowest root index).

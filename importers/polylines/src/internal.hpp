@@ -1,6 +1,6 @@
 #pragma once
 // Internal stages of build_graph (not installed). Data flows:
-//   SourceLine -> CleanLine (clean.cpp) -> Noded (noding.cpp: shared vertices, crossings,
+//   SourceLine -> CleanLine (builder.cpp) -> Noded (noding.cpp: shared vertices, crossings,
 //   snaps) -> chains and straight corridors in a WorkGraph (chains.cpp) -> graph clean-up
 //   passes (cleanup.cpp) -> model::Graph (builder.cpp).
 #include <cmath>
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "routegraph/importers/polylines.hpp"
+#include "routegraph/model/planar.hpp"
 
 namespace routegraph::importers::detail {
 
@@ -99,10 +100,6 @@ struct WorkGraph {
 WorkGraph build_corridors(const std::vector<CleanLine>& lines, const Noded& noded, const BuildOptions& options,
                           std::size_t& bends, bool& crossings_left);
 
-/// Point-to-segment distance, metres.
-double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b);
-/// Absolute turn at b of the path a -> b -> c, degrees in [0, 180].
-double turn_deg(const Vec2& a, const Vec2& b, const Vec2& c);
 /// Sorted union of two sorted unique index lists.
 std::vector<std::uint32_t> merge_lines(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b);
 

@@ -5,6 +5,7 @@
 #include <tuple>
 
 #include "internal.hpp"
+#include "routegraph/model/disjoint_sets.hpp"
 #include "routegraph/geometry/intersect.hpp"
 #include "spatial_grid.hpp"
 
@@ -46,12 +47,6 @@ struct Insertion {
   bool operator<(const Insertion& o) const { return std::tie(line, segment, t) < std::tie(o.line, o.segment, o.t); }
 };
 
-double parameter_on(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double squared = d.squaredNorm();
-  return squared > 0.0 ? std::clamp((p - a).dot(d) / squared, 0.0, 1.0) : 0.0;
-}
-
 void drop_consecutive_duplicates(std::vector<std::uint32_t>& sequence) {
   sequence.erase(std::unique(sequence.begin(), sequence.end()), sequence.end());
 }
@@ -85,25 +80,12 @@ std::vector<Insertion> crossing_insertions(const std::vector<CleanLine>& lines) 
       const Vec2& a = segments[tag].points[0];
       const Vec2& b = segments[tag].points[1];
       if ((point - a).norm() <= kShared || (point - b).norm() <= kShared) continue;
-      insertions.push_back({owner[tag].first, owner[tag].second, parameter_on(point, a, b), point, kNoVertex});
+      insertions.push_back({owner[tag].first, owner[tag].second, model::project_param(point, a, b), point, kNoVertex});
     }
   }
   std::sort(insertions.begin(), insertions.end());
   return insertions;
 }
-
-// Union-find over vertex ids: a snapped end is merged into its projection (the root keeps
-// its position).
-struct VertexForest {
-  std::vector<std::uint32_t> parent;
-  std::uint32_t find(std::uint32_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  }
-  void grow(std::size_t size) {
-    for (std::size_t v = parent.size(); v < size; ++v) parent.push_back(static_cast<std::uint32_t>(v));
-  }
-};
 
 // For each vertex, the lines through it (CSR), to tell whether an end is already on a line.
 struct LinesAtVertex {
@@ -145,14 +127,15 @@ std::size_t snap_ends(const std::vector<CleanLine>& lines, double tolerance, Ver
     grid.insert_segment(positions[sequences[l][j]], positions[sequences[l][j + 1]], s);
   }
   const LinesAtVertex lines_at(sequences, positions.size());
-  VertexForest forest;
-  forest.grow(positions.size());
+  // Union-find over vertex ids: a snapped end is merged into its projection (the root keeps
+  // its position).
+  model::DisjointSets forest(positions.size());
   std::vector<Insertion> insertions;
   std::size_t snapped = 0;
 
   for (std::uint32_t l = 0; l < sequences.size(); ++l) {
     for (std::uint32_t end_vertex : {sequences[l].front(), sequences[l].back()}) {
-      const std::uint32_t v = forest.find(end_vertex);
+      const auto v = static_cast<std::uint32_t>(forest.find(end_vertex));
       const Vec2 p = positions[v];
       double best_distance = tolerance;
       std::uint32_t best = kNoVertex;
@@ -163,7 +146,7 @@ std::size_t snap_ends(const std::vector<CleanLine>& lines, double tolerance, Ver
         if (lines_at.has(end_vertex, other) || lines_at.has(v, other)) return;  // already on it
         const Vec2& a = positions[forest.find(sequences[other][j])];
         const Vec2& b = positions[forest.find(sequences[other][j + 1])];
-        const double t = parameter_on(p, a, b);
+        const double t = model::project_param(p, a, b);
         const double distance = (a + t * (b - a) - p).norm();
         if (distance < best_distance || (distance == best_distance && s < best)) {
           best_distance = distance;
@@ -173,8 +156,8 @@ std::size_t snap_ends(const std::vector<CleanLine>& lines, double tolerance, Ver
       });
       if (best == kNoVertex || best_distance <= kShared) continue;
       const auto& [other, j] = segments[best];
-      const std::uint32_t a = forest.find(sequences[other][j]);
-      const std::uint32_t b = forest.find(sequences[other][j + 1]);
+      const auto a = static_cast<std::uint32_t>(forest.find(sequences[other][j]));
+      const auto b = static_cast<std::uint32_t>(forest.find(sequences[other][j + 1]));
       const Vec2 q = positions[a] + best_t * (positions[b] - positions[a]);
       std::uint32_t target = a;
       if ((q - positions[b]).norm() <= kOnVertex) {
@@ -184,9 +167,9 @@ std::size_t snap_ends(const std::vector<CleanLine>& lines, double tolerance, Ver
         forest.grow(positions.size());
         insertions.push_back({other, j, best_t, q, target});
       }
-      target = forest.find(target);
+      target = static_cast<std::uint32_t>(forest.find(target));
       if (target == v) continue;
-      forest.parent[v] = target;
+      forest.unite(v, target);  // both are representatives: v's set joins target's
       ++snapped;
     }
   }
@@ -197,9 +180,9 @@ std::size_t snap_ends(const std::vector<CleanLine>& lines, double tolerance, Ver
     std::vector<std::uint32_t> result;
     const auto& sequence = sequences[l];
     for (std::uint32_t j = 0; j < sequence.size(); ++j) {
-      result.push_back(forest.find(sequence[j]));
+      result.push_back(static_cast<std::uint32_t>(forest.find(sequence[j])));
       for (; next < insertions.size() && insertions[next].line == l && insertions[next].segment == j; ++next)
-        result.push_back(forest.find(insertions[next].vertex));
+        result.push_back(static_cast<std::uint32_t>(forest.find(insertions[next].vertex)));
     }
     drop_consecutive_duplicates(result);
     sequences[l] = std::move(result);

@@ -5,24 +5,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "routegraph/model/planar.hpp"
 #include "svg_geometry.hpp"
 
 namespace routegraph::importers::svg_detail {
 namespace {
 
 constexpr int max_subdivision_depth = 20;  // 2^20 pieces: beyond any drawing's need
-
-double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double length2 = ab.squaredNorm();
-  if (length2 == 0.0) return (p - a).norm();
-  const double t = std::clamp((p - a).dot(ab) / length2, 0.0, 1.0);
-  return (p - (a + t * ab)).norm();
-}
-
-double angle_between(const Vec2& u, const Vec2& v) {
-  return std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v));
-}
 
 }  // namespace
 
@@ -60,7 +49,7 @@ void OutlineBuilder::flatten_cubic(const Vec2& p0, const Vec2& p1, const Vec2& p
   // The curve lies in the hull of its control points: if they are within tolerance of the
   // chord, so is the curve.
   if (depth >= max_subdivision_depth ||
-      std::max(distance_to_segment(p1, p0, p3), distance_to_segment(p2, p0, p3)) <= tolerance_) {
+      std::max(model::segment_distance(p1, p0, p3), model::segment_distance(p2, p0, p3)) <= tolerance_) {
     emit(p3);
     return;
   }
@@ -92,7 +81,7 @@ void OutlineBuilder::arc_to(double rx, double ry, double rotation_deg, bool larg
     line_to(p);
     return;
   }
-  const double phi = rotation_deg * std::numbers::pi / 180.0, cos_phi = std::cos(phi), sin_phi = std::sin(phi);
+  const double phi = model::deg_to_rad(rotation_deg), cos_phi = std::cos(phi), sin_phi = std::sin(phi);
   // F.6.5 step 1: the midpoint in the ellipse's axes.
   const Vec2 half = (p0 - p) / 2;
   const Vec2 q(cos_phi * half.x() + sin_phi * half.y(), -sin_phi * half.x() + cos_phi * half.y());
@@ -114,8 +103,8 @@ void OutlineBuilder::arc_to(double rx, double ry, double rotation_deg, bool larg
   // Step 4: start angle and sweep.
   const Vec2 u((q.x() - centre_q.x()) / rx, (q.y() - centre_q.y()) / ry);
   const Vec2 v((-q.x() - centre_q.x()) / rx, (-q.y() - centre_q.y()) / ry);
-  const double theta1 = angle_between(Vec2(1, 0), u);
-  double delta = angle_between(u, v);
+  const double theta1 = model::signed_angle(Vec2(1, 0), u);
+  double delta = model::signed_angle(u, v);
   if (!sweep && delta > 0) delta -= 2 * std::numbers::pi;
   if (sweep && delta < 0) delta += 2 * std::numbers::pi;
   // Parametric steps of dt keep a circle of radius R within R (1 - cos(dt/2)) of its chords;

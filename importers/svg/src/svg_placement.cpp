@@ -3,9 +3,9 @@
 
 #include <charconv>
 #include <cmath>
-#include <numbers>
 
 #include "routegraph/error.hpp"
+#include "routegraph/model/planar.hpp"
 #include "routegraph/text.hpp"
 #include "routegraph/geo/local_frame.hpp"
 
@@ -100,7 +100,7 @@ SvgPlacement place_svg_drawing(const SvgDrawing& drawing, const std::string& sou
     placement.t = -placement.z * q1;
     placement.origin = origin;
     placement.scale_m_per_unit = std::abs(placement.z);
-    placement.rotation_deg = std::arg(placement.z) * 180.0 / std::numbers::pi;
+    placement.rotation_deg = model::rad_to_deg(std::arg(placement.z));
     placement.scale_from = "control points";
     return placement;
   }

@@ -3,8 +3,8 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <numbers>
 
+#include "routegraph/model/planar.hpp"
 #include "svg_geometry.hpp"
 
 namespace routegraph::importers::svg_detail {
@@ -12,7 +12,6 @@ namespace {
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f'; }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
-double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
 std::string_view trim(std::string_view text) {
   while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
@@ -149,7 +148,7 @@ Affine parse_transform(std::string_view text) {
       step.d = args.size() == 2 ? args[1] : args[0];
     } else if (name == "rotate") {
       need({1, 3});
-      const double t = radians(args[0]);
+      const double t = model::deg_to_rad(args[0]);
       const Affine turn{std::cos(t), std::sin(t), -std::sin(t), std::cos(t), 0, 0};
       if (args.size() == 3) {
         step = Affine{1, 0, 0, 1, args[1], args[2]} * turn * Affine{1, 0, 0, 1, -args[1], -args[2]};
@@ -158,10 +157,10 @@ Affine parse_transform(std::string_view text) {
       }
     } else if (name == "skewX") {
       need({1});
-      step.c = std::tan(radians(args[0]));
+      step.c = std::tan(model::deg_to_rad(args[0]));
     } else if (name == "skewY") {
       need({1});
-      step.b = std::tan(radians(args[0]));
+      step.b = std::tan(model::deg_to_rad(args[0]));
     } else {
       throw SyntaxError("unknown transform '" + name + "'");
     }

@@ -46,8 +46,8 @@ bool route_through_nodes(PlanarGraph& graph) {
     std::size_t on = SIZE_MAX;
     for (std::size_t n = 0; n < graph.nodes().size(); ++n) {
       if (!graph.nodes()[n].alive || n == corridor.a || n == corridor.b) continue;
-      const double s = project_param(graph.position(n), a, b);
-      const double d = segment_distance(graph.position(n), a, b);
+      const double s = model::project_param(graph.position(n), a, b);
+      const double d = model::segment_distance(graph.position(n), a, b);
       if (s > 0.0 && s < 1.0 && d < best) best = d, on = n;
     }
     if (on == SIZE_MAX) continue;
@@ -67,7 +67,7 @@ bool node_every_crossing(PlanarGraph& graph) {
       if (!x.alive) break;
       if (!y.alive || x.a == y.a || x.a == y.b || x.b == y.a || x.b == y.b) continue;
       const Vec2 p = graph.position(x.a), q = graph.position(x.b);
-      const auto s = crossing_param(p, q, graph.position(y.a), graph.position(y.b));
+      const auto s = model::crossing_param(p, q, graph.position(y.a), graph.position(y.b));
       if (!s) continue;
       const Vec2 at = p + *s * (q - p);
       const auto near = graph.node_near(at);

@@ -17,7 +17,7 @@ std::pair<double, std::size_t> farthest(const std::vector<PathPoint>& path, std:
   double worst = -1.0;
   std::size_t at = first;
   for (std::size_t i = first + 1; i < last; ++i) {
-    const double d = segment_distance(path[i].position, path[first].position, path[last].position);
+    const double d = model::segment_distance(path[i].position, path[first].position, path[last].position);
     if (d > worst) worst = d, at = i;
   }
   return {worst, at};
@@ -64,7 +64,7 @@ std::vector<Leg> straight_legs(const std::vector<PathPoint>& path, const Traject
       const Vec2& a = path[vertices[k - 1]].position;
       const Vec2& v = path[vertices[k]].position;
       const Vec2& b = path[vertices[k + 1]].position;
-      const double turn = turn_deg(v - a, b - v);
+      const double turn = model::turn_deg(v - a, b - v);
       if (turn < gentlest) gentlest = turn, best = k;
     }
     if (best == 0) break;

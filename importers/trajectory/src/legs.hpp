@@ -5,9 +5,11 @@
 
 #include "routegraph/drives/drive.hpp"
 #include "routegraph/importers/trajectory.hpp"
-#include "segment_math.hpp"
+#include "routegraph/model/planar.hpp"
 
 namespace routegraph::importers::detail {
+
+using model::Vec2;
 
 /// A pose kept by resampling, with the index of its sample in Drive::samples.
 struct PathPoint {

@@ -88,12 +88,12 @@ std::size_t PlanarGraph::snap(const Vec2& p) {
   double best_distance = radius_;
   for (std::size_t c = 0; c < corridors_.size(); ++c) {
     if (!corridors_[c].alive) continue;
-    const double d = segment_distance(p, position(corridors_[c].a), position(corridors_[c].b));
+    const double d = model::segment_distance(p, position(corridors_[c].a), position(corridors_[c].b));
     if (d < best_distance) best_distance = d, best = c;
   }
   if (!best) return add_node(p);
   const Vec2 a = position(corridors_[*best].a), b = position(corridors_[*best].b);
-  const std::size_t n = add_node(a + project_param(p, a, b) * (b - a));
+  const std::size_t n = add_node(a + model::project_param(p, a, b) * (b - a));
   split(*best, n);
   return n;
 }
@@ -121,14 +121,14 @@ void PlanarGraph::add_leg(const Vec2& p, const Vec2& q) {
   std::vector<Event> events;
   for (std::size_t n = 0; n < nodes_.size(); ++n) {
     if (!nodes_[n].alive || n == from || n == to) continue;
-    const double s = project_param(position(n), a, b);
-    if (s > 0.0 && s < 1.0 && segment_distance(position(n), a, b) < radius_) events.push_back({s, n, false});
+    const double s = model::project_param(position(n), a, b);
+    if (s > 0.0 && s < 1.0 && model::segment_distance(position(n), a, b) < radius_) events.push_back({s, n, false});
   }
   const std::size_t existing = corridors_.size();  // corridors added below are the leg's own
   for (std::size_t c = 0; c < existing; ++c) {
     const PlanarCorridor& corridor = corridors_[c];
     if (!corridor.alive || corridor.a == from || corridor.a == to || corridor.b == from || corridor.b == to) continue;
-    if (const auto s = crossing_param(a, b, position(corridor.a), position(corridor.b))) events.push_back({*s, c, true});
+    if (const auto s = model::crossing_param(a, b, position(corridor.a), position(corridor.b))) events.push_back({*s, c, true});
   }
   std::sort(events.begin(), events.end(), [](const Event& x, const Event& y) { return x.s < y.s; });
 

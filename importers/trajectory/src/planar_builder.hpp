@@ -10,9 +10,11 @@
 #include <utility>
 #include <vector>
 
-#include "segment_math.hpp"
+#include "routegraph/model/planar.hpp"
 
 namespace routegraph::importers::detail {
+
+using model::Vec2;
 
 struct PlanarNode {
   Vec2 at{0.0, 0.0};   ///< metres

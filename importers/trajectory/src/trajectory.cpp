@@ -70,7 +70,7 @@ std::vector<Chain> chains_with_bends(const PlanarGraph& graph, double min_corner
     if (in.back() != node) std::reverse(in.begin(), in.end());
     if (out.front() != node) std::reverse(out.begin(), out.end());
     const Vec2 here = graph.position(node);
-    const double turn = detail::turn_deg(here - graph.position(in[in.size() - 2]), graph.position(out[1]) - here);
+    const double turn = model::turn_deg(here - graph.position(in[in.size() - 2]), graph.position(out[1]) - here);
     if (turn >= min_corner_deg || in.front() == out.back() || joined(in.front(), out.back())) continue;
     in.insert(in.end(), out.begin() + 1, out.end());
     for (std::size_t k : ends) chains[k].alive = false;
@@ -97,7 +97,7 @@ Placement place(const Vec2& p, const std::vector<Vec2>& line) {
   double walked = 0.0;
   for (std::size_t k = 0; k + 1 < line.size(); ++k) {
     const Vec2 a = line[k], b = line[k + 1];
-    const double s = detail::project_param(p, a, b), d = (p - (a + s * (b - a))).norm();
+    const double s = model::project_param(p, a, b), d = (p - (a + s * (b - a))).norm();
     const double length = (b - a).norm();
     if (d < best.distance) best = {d, walked + s * length, (b - a) / std::max(length, 1e-12)};
     walked += length;
@@ -122,7 +122,7 @@ void attach_samples(model::Graph& graph, const std::vector<PathPoint>& path, con
                     const TrajectoryOptions& options, const std::string& label, std::size_t& measured) {
   std::vector<std::vector<Vec2>> lines;
   for (const model::Corridor& c : graph.corridors) lines.push_back(model::corridor_polyline(graph, c));
-  const double min_cos = std::cos(options.max_parallel_deg * M_PI / 180.0);
+  const double min_cos = std::cos(model::deg_to_rad(options.max_parallel_deg));
   std::vector<std::vector<double>> widths(lines.size());
   struct Run {
     std::size_t corridor, first, last;

@@ -9,6 +9,7 @@
 #include <map>
 
 #include "routegraph/error.hpp"
+#include "routegraph/model/planar.hpp"
 #include "routegraph/text.hpp"
 
 namespace routegraph::importers {
@@ -109,13 +110,6 @@ double ring_area(const std::vector<Vec2>& ring) {
   return 0.5 * twice;
 }
 
-double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double length2 = ab.squaredNorm();
-  const double t = length2 > 0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
-
 // Inside the even-odd union of the closed outlines, or within tolerance of one of their edges.
 bool contains(const Element& element, const Vec2& p, double tolerance) {
   bool inside = false;
@@ -123,7 +117,7 @@ bool contains(const Element& element, const Vec2& p, double tolerance) {
     if (!element.closed[k]) continue;
     const auto& ring = element.outlines[k];
     for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-      if (segment_distance(p, ring[j], ring[i]) <= tolerance) return true;
+      if (model::segment_distance(p, ring[j], ring[i]) <= tolerance) return true;
       if ((ring[i].y() > p.y()) != (ring[j].y() > p.y()) &&
           p.x() < ring[j].x() + (p.y() - ring[j].y()) * (ring[i].x() - ring[j].x()) / (ring[i].y() - ring[j].y()))
         inside = !inside;
@@ -170,7 +164,7 @@ class Raster {
     for (int r = r0; r <= r1; ++r)
       for (int c = c0; c <= c1; ++c) {
         const Vec2 centre = origin_ + Vec2((c + 0.5) * res_, (r + 0.5) * res_);
-        if (segment_distance(centre, a, b) <= radius) cells_[static_cast<std::size_t>(r) * width_ + c] = Cell::occupied;
+        if (model::segment_distance(centre, a, b) <= radius) cells_[static_cast<std::size_t>(r) * width_ + c] = Cell::occupied;
       }
   }
 
