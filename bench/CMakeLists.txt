@@ -11,7 +11,8 @@ foreach(source ${benches})
                              ROUTEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 # The streaming OSM reader on a synthetic file of a million nodes (importers/osm).
-if(TARGET routegraph::importers_osm)
-  add_executable(osm_read_driver osm_read_driver.cpp)
-  target_link_libraries(osm_read_driver PRIVATE routegraph::importers_osm)
-endif()
+add_executable(osm_read_driver osm_read_driver.cpp)
+target_link_libraries(osm_read_driver PRIVATE routegraph::importers_osm)
+# One whole import of any kind through the registry (importers/registry).
+add_executable(import_driver import_driver.cpp)
+target_link_libraries(import_driver PRIVATE routegraph::importers_registry)

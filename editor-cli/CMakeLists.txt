@@ -7,8 +7,6 @@ target_compile_options(routegraph PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(routegraph PRIVATE ROUTEGRAPH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(routegraph PRIVATE routegraph::io routegraph::validation routegraph::geo
                       routegraph::localization routegraph::simulation routegraph::drives routegraph::evaluation
-                      routegraph::importers_trajectory routegraph::importers_polylines routegraph::importers_osm
-                      routegraph::importers_geojson routegraph::importers_svg routegraph::importers_indoorgml routegraph::importers_occupancy
-                      routegraph::importers_walls
+                      routegraph::importers_registry
                       routegraph::model CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS routegraph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,12 +1,11 @@
 #include "common.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 
-#include "routegraph/geo/local_frame.hpp"
+#include "routegraph/importers/registry/option_text.hpp"
 #include "routegraph/io/formats.hpp"
 #include "routegraph/validation/validate.hpp"
 
@@ -129,15 +128,20 @@ std::string counted(std::size_t count, const std::string& noun) {
   return std::to_string(count) + " " + noun + (count == 1 ? "" : "s");
 }
 
+namespace {
+// The values' syntax is the import registry's (option_text.hpp), its errors are usage errors here.
+template <typename Parse>
+auto as_usage(Parse parse) {
+  try {
+    return parse();
+  } catch (const routegraph::UsageError& e) {
+    throw UsageError(e.what());
+  }
+}
+}  // namespace
+
 double parse_number(const std::string& text, const std::string& what) {
-  double value = 0.0;
-  const char* begin = text.data();
-  const char* end = begin + text.size();
-  if (begin != end && *begin == '+') ++begin;
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec != std::errc() || ptr != end || text.empty() || !std::isfinite(value))
-    throw UsageError(what + ": '" + text + "' is not a finite number");
-  return value;
+  return as_usage([&] { return importers::parse_number(text, what); });
 }
 
 double parse_positive(const std::string& text, const std::string& what) {
@@ -152,30 +156,15 @@ bool parse_bool(const std::string& text, const std::string& what) {
   throw UsageError(what + ": '" + text + "' is not true or false");
 }
 
-std::vector<std::string> split_commas(const std::string& text) {
-  std::vector<std::string> fields;
-  std::size_t start = 0;
-  for (std::size_t comma; (comma = text.find(',', start)) != std::string::npos; start = comma + 1)
-    fields.push_back(text.substr(start, comma - start));
-  fields.push_back(text.substr(start));
-  return fields;
-}
+std::vector<std::string> split_commas(const std::string& text) { return importers::split_commas(text); }
 
 std::vector<double> parse_latlon(const std::string& text, const std::string& what, const std::string& form,
                                  std::size_t extra) {
-  const auto fields = split_commas(text);
-  if (fields.size() < 2 || fields.size() > 2 + extra) throw UsageError(what + ": '" + text + "' is not " + form);
-  std::vector<double> values{parse_number(fields[0], what + " latitude"), parse_number(fields[1], what + " longitude")};
-  for (std::size_t i = 2; i < fields.size(); ++i) values.push_back(parse_number(fields[i], what));
-  if (!geo::is_valid_latlon(values[0], values[1]))
-    throw UsageError(what + ": latitude must be in [-90, 90] and longitude in [-180, 180], not '" + text + "'");
-  return values;
+  return as_usage([&] { return importers::parse_latlon(text, what, form, extra); });
 }
 
 model::Vec2 parse_xy(const std::string& text, const std::string& what) {
-  const auto fields = split_commas(text);
-  if (fields.size() != 2) throw UsageError(what + ": '" + text + "' is not X,Y");
-  return {parse_number(fields[0], what), parse_number(fields[1], what)};
+  return as_usage([&] { return importers::parse_xy(text, what); });
 }
 
 }  // namespace routegraph::cli

@@ -3,9 +3,11 @@ file(GLOB examples CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(source ${examples})
   get_filename_component(name ${source} NAME_WE)
   add_executable(example_${name} ${source})
-  target_link_libraries(example_${name} PRIVATE routegraph::io routegraph::validation routegraph::geo routegraph::model)
+  target_link_libraries(example_${name} PRIVATE routegraph::io routegraph::validation routegraph::geo routegraph::model
+                        routegraph::importers_registry)
   # Default input of the examples that read a graph (an argument overrides it).
-  target_compile_definitions(example_${name} PRIVATE ROUTEGRAPH_EXAMPLE_GRAPH="${PROJECT_SOURCE_DIR}/graphs/office-floor.rgx")
+  target_compile_definitions(example_${name} PRIVATE ROUTEGRAPH_EXAMPLE_GRAPH="${PROJECT_SOURCE_DIR}/graphs/office-floor.rgx"
+                             ROUTEGRAPH_EXAMPLE_OSM="${PROJECT_SOURCE_DIR}/tests/cli/import/okay-osm-campus-paths/paths.osm")
 endforeach()
 if(ROUTEGRAPH_BUILD_TESTS)
   foreach(source ${examples})

@@ -18,10 +18,7 @@ rg_module_tests(corners routegraph::corners routegraph::drives)
 rg_module_tests(localization routegraph::localization routegraph::drives routegraph::simulation routegraph::io)
 rg_module_tests(simulation routegraph::simulation routegraph::io)
 rg_module_tests(evaluation routegraph::evaluation routegraph::simulation routegraph::localization routegraph::io)
-rg_module_tests(importers routegraph::importers_trajectory routegraph::io routegraph::validation)
-# Polyline importers (issue 4): one executable per reader module, only once the module exists.
-foreach(module polylines osm geojson svg indoorgml occupancy walls)
-  if(TARGET routegraph::importers_${module})
-    rg_module_tests(importers_${module} routegraph::importers_${module} routegraph::io routegraph::validation)
-  endif()
+# Importers: one executable per module (tests/unit/importers_<module>).
+foreach(module polylines osm geojson svg indoorgml occupancy walls trajectory registry)
+  rg_module_tests(importers_${module} routegraph::importers_${module} routegraph::io routegraph::validation)
 endforeach()

@@ -184,7 +184,8 @@ model::Vec2 OccupancyMap::to_map(const model::Vec2& grid_m) const {
   return origin + model::Vec2(c * grid_m.x() - s * grid_m.y(), s * grid_m.x() + c * grid_m.y());
 }
 
-OccupancyMap read_occupancy_map(const std::string& yaml_path) {
+OccupancyMap read_occupancy_map(const std::filesystem::path& yaml) {
+  const std::string yaml_path = yaml.string();  // names the file in errors
   const auto values = parse_flat_yaml(yaml_path);
   OccupancyMap map;
   map.source = yaml_path;

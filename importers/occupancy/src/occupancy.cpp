@@ -152,7 +152,7 @@ OccupancyImport import_occupancy(const OccupancyMap& map, const OccupancyOptions
   return result;
 }
 
-OccupancyImport import_occupancy(const std::string& yaml_path, const OccupancyOptions& options,
+OccupancyImport import_occupancy(const std::filesystem::path& yaml_path, const OccupancyOptions& options,
                                  const OccupancyProgress& progress) {
   if (progress) progress("read", 0.0);
   return import_occupancy(read_occupancy_map(yaml_path), options, progress);

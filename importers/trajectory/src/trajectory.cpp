@@ -1,4 +1,4 @@
-// graph_from_trajectory: legs (legs.cpp) -> planar graph (planar_builder.cpp, cleanup.cpp) ->
+// import_trajectory: legs (legs.cpp) -> planar graph (planar_builder.cpp, cleanup.cpp) ->
 // route graph with bend geometry, widths and provenance (here).
 #include "routegraph/importers/trajectory.hpp"
 
@@ -170,7 +170,7 @@ double merge_radius(const TrajectoryOptions& options) {
   return options.corners == TrajectoryCorners::generalizer ? 1.5 : 2.5;
 }
 
-model::Graph graph_from_trajectory(const drives::Drive& truth, const TrajectoryOptions& options,
+model::Graph import_trajectory(const drives::Drive& truth, const TrajectoryOptions& options,
                                    TrajectoryReport* report) {
   check_options(options);
   const std::vector<PathPoint> path = detail::resample(truth, options.step_m);

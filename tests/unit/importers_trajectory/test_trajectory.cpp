@@ -1,4 +1,4 @@
-// graph_from_trajectory on synthetic drives with known answers, and on the real corrected
+// import_trajectory on synthetic drives with known answers, and on the real corrected
 // Radish logs (skipped when /work/shared/data is absent).
 #include <gtest/gtest.h>
 
@@ -91,7 +91,7 @@ void expect_clean(const model::Graph& graph, bool crossings_allowed = false) {
 TEST(GraphFromTrajectory, LDrivenThereAndBackIsThreeNodesTwoCorridors) {
   const auto drive = drive_along({{0, 0}, {20, 0}, {20, 15}, {20, 0}, {0, 0}});
   importers::TrajectoryReport report;
-  const model::Graph graph = importers::graph_from_trajectory(drive, simplify(), &report);
+  const model::Graph graph = importers::import_trajectory(drive, simplify(), &report);
   EXPECT_EQ(graph.nodes.size(), 3u);
   ASSERT_EQ(graph.corridors.size(), 2u);
   EXPECT_EQ(report.legs, 4u);
@@ -108,7 +108,7 @@ TEST(GraphFromTrajectory, LDrivenThereAndBackIsThreeNodesTwoCorridors) {
 
 TEST(GraphFromTrajectory, LoopAroundABlockDrivenTwiceIsFourNodesFourCorridors) {
   std::vector<Vec2> loop{{0, 0}, {30, 0}, {30, 20}, {0, 20}, {0, 0}, {30, 0}, {30, 20}, {0, 20}, {0, 0}};
-  const model::Graph graph = importers::graph_from_trajectory(drive_along(loop), simplify());
+  const model::Graph graph = importers::import_trajectory(drive_along(loop), simplify());
   EXPECT_EQ(graph.nodes.size(), 4u);
   EXPECT_EQ(graph.corridors.size(), 4u);
   for (const model::Node& n : graph.nodes) EXPECT_EQ(degree(graph, n.id), 2u) << n.id;
@@ -118,7 +118,7 @@ TEST(GraphFromTrajectory, LoopAroundABlockDrivenTwiceIsFourNodesFourCorridors) {
 TEST(GraphFromTrajectory, TurnInTheMiddleOfAnEarlierCorridorSplitsIt) {
   // Straight along y = 0 first; later back to the middle and off to the south.
   const auto drive = drive_along({{0, 0}, {40, 0}, {20, 0}, {20, -15}});
-  const model::Graph graph = importers::graph_from_trajectory(drive, simplify());
+  const model::Graph graph = importers::import_trajectory(drive, simplify());
   EXPECT_EQ(graph.nodes.size(), 4u);
   EXPECT_EQ(graph.corridors.size(), 3u);
   const auto [middle, off] = nearest_node(graph, {20, 0});
@@ -131,7 +131,7 @@ TEST(GraphFromTrajectory, TurnInTheMiddleOfAnEarlierCorridorSplitsIt) {
 
 TEST(GraphFromTrajectory, StraightAcrossAnEarlierCorridorMakesACrossing) {
   const auto drive = drive_along({{0, 0}, {40, 0}, {40, 20}, {20, 20}, {20, -20}});
-  const model::Graph graph = importers::graph_from_trajectory(drive, simplify());
+  const model::Graph graph = importers::import_trajectory(drive, simplify());
   const auto [crossing, off] = nearest_node(graph, {20, 0});
   EXPECT_LT(off, 0.5);
   EXPECT_EQ(degree(graph, crossing->id), 4u);
@@ -143,7 +143,7 @@ TEST(GraphFromTrajectory, StraightAcrossAnEarlierCorridorMakesACrossing) {
 TEST(GraphFromTrajectory, NoisyPosesGiveTheSameBlock) {
   std::vector<Vec2> loop{{0, 0}, {30, 0}, {30, 20}, {0, 20}, {0, 0}, {30, 0}, {30, 20}, {0, 20}, {0, 0}};
   for (unsigned seed = 1; seed <= 5; ++seed) {
-    const model::Graph graph = importers::graph_from_trajectory(drive_along(loop, {0.15, 1.0, 1.0, seed}), simplify());
+    const model::Graph graph = importers::import_trajectory(drive_along(loop, {0.15, 1.0, 1.0, seed}), simplify());
     EXPECT_EQ(graph.nodes.size(), 4u) << "seed " << seed;
     EXPECT_EQ(graph.corridors.size(), 4u) << "seed " << seed;
     // Nodes stay where they were first seen (no averaging): within the merge radius.
@@ -161,7 +161,7 @@ TEST(GraphFromTrajectory, GentleBendsAreGeometryNotNodes) {
   importers::TrajectoryOptions options = simplify();
   options.max_leg_deviation_m = 0.5;  // keep the bend as a vertex of the path
   options.simplify_tolerance_m = 0.3;
-  const model::Graph graph = importers::graph_from_trajectory(drive, options);
+  const model::Graph graph = importers::import_trajectory(drive, options);
   ASSERT_EQ(graph.corridors.size(), 1u);
   EXPECT_EQ(graph.nodes.size(), 2u);
   EXPECT_EQ(graph.corridors[0].geometry.size(), 3u);
@@ -171,7 +171,7 @@ TEST(GraphFromTrajectory, GentleBendsAreGeometryNotNodes) {
 TEST(GraphFromTrajectory, ShortDeadEndsAreDropped) {
   // A 1.5 m dip into a door on the way: no stub corridor, one straight corridor.
   const auto drive = drive_along({{0, 0}, {15, 0}, {15, 1.5}, {15, 0}, {30, 0}});
-  const model::Graph graph = importers::graph_from_trajectory(drive, simplify());
+  const model::Graph graph = importers::import_trajectory(drive, simplify());
   for (const model::Corridor& c : graph.corridors) EXPECT_GE(model::corridor_length(graph, c), 3.0) << c.id;
   EXPECT_LE(graph.nodes.size(), 3u);
   expect_clean(graph);
@@ -179,18 +179,18 @@ TEST(GraphFromTrajectory, ShortDeadEndsAreDropped) {
 
 TEST(GraphFromTrajectory, WidthsFromSideRangesElseTheDefault) {
   const std::vector<Vec2> l{{0, 0}, {20, 0}, {20, 15}};
-  const model::Graph measured = importers::graph_from_trajectory(drive_along(l, {0.0, 0.7, 1.1, 1}), simplify());
+  const model::Graph measured = importers::import_trajectory(drive_along(l, {0.0, 0.7, 1.1, 1}), simplify());
   for (const model::Corridor& c : measured.corridors) EXPECT_NEAR(*c.width, 1.8, 1e-9) << c.id;
 
   importers::TrajectoryOptions options = simplify();
   options.default_width_m = 2.4;
   importers::TrajectoryReport report;
-  const model::Graph blind = importers::graph_from_trajectory(drive_along(l, {0.0, 0.0, 0.0, 1}), options, &report);
+  const model::Graph blind = importers::import_trajectory(drive_along(l, {0.0, 0.0, 0.0, 1}), options, &report);
   for (const model::Corridor& c : blind.corridors) EXPECT_DOUBLE_EQ(*c.width, 2.4) << c.id;
   EXPECT_EQ(report.measured_widths, 0u);
 
   // Sums above max_side_sum_m (a hall) are not corridor widths.
-  const model::Graph hall = importers::graph_from_trajectory(drive_along(l, {0.0, 5.0, 5.0, 1}), options);
+  const model::Graph hall = importers::import_trajectory(drive_along(l, {0.0, 5.0, 5.0, 1}), options);
   for (const model::Corridor& c : hall.corridors) EXPECT_DOUBLE_EQ(*c.width, 2.4) << c.id;
 }
 
@@ -198,7 +198,7 @@ TEST(GraphFromTrajectory, ProvenanceNamesTheLogAndSampleRanges) {
   const auto drive = drive_along({{0, 0}, {20, 0}, {20, 15}, {20, 0}, {0, 0}});
   importers::TrajectoryOptions options = simplify();
   options.source_label = "test-log";
-  const model::Graph graph = importers::graph_from_trajectory(drive, options);
+  const model::Graph graph = importers::import_trajectory(drive, options);
   const std::regex form(R"(test-log:samples:(\d+)-(\d+))");
   const auto [start, off] = nearest_node(graph, {0, 0});
   for (const model::Corridor& c : graph.corridors) {
@@ -220,15 +220,15 @@ TEST(GraphFromTrajectory, RefusesBadOptionsAndDrivesThatDoNotMove) {
   const auto drive = drive_along({{0, 0}, {20, 0}});
   importers::TrajectoryOptions bad;
   bad.merge_radius_m = 0.0;
-  EXPECT_THROW(importers::graph_from_trajectory(drive, bad), ContractError);
+  EXPECT_THROW(importers::import_trajectory(drive, bad), ContractError);
   bad = {};
   bad.min_corner_deg = 180.0;
-  EXPECT_THROW(importers::graph_from_trajectory(drive, bad), ContractError);
+  EXPECT_THROW(importers::import_trajectory(drive, bad), ContractError);
 
-  EXPECT_THROW(importers::graph_from_trajectory(drive_along({{0, 0}, {1.5, 0}}), simplify()), InputError);
+  EXPECT_THROW(importers::import_trajectory(drive_along({{0, 0}, {1.5, 0}}), simplify()), InputError);
   drives::Drive nan = drive;
   nan.samples[3].x = std::nan("");
-  EXPECT_THROW(importers::graph_from_trajectory(nan, simplify()), InputError);
+  EXPECT_THROW(importers::import_trajectory(nan, simplify()), InputError);
 }
 
 // --- generalizer corners (the default) ------------------------------------------------------
@@ -236,7 +236,7 @@ TEST(GraphFromTrajectory, RefusesBadOptionsAndDrivesThatDoNotMove) {
 TEST(GeneralizerCorners, LDrivenThereAndBackIsThreeNodesTwoCorridors) {
   const auto drive = drive_along({{0, 0}, {20, 0}, {20, 15}, {20, 0}, {0, 0}});
   importers::TrajectoryReport report;
-  const model::Graph graph = importers::graph_from_trajectory(drive, {}, &report);
+  const model::Graph graph = importers::import_trajectory(drive, {}, &report);
   EXPECT_EQ(graph.nodes.size(), 3u);
   ASSERT_EQ(graph.corridors.size(), 2u);
   EXPECT_EQ(report.corners, 3u);  // the last one is the generalizer's volatile corner at the end
@@ -250,7 +250,7 @@ TEST(GeneralizerCorners, NoisyLoopDrivenTwiceIsFourNodesAtTheMeansOfItsCorners) 
   for (unsigned seed = 1; seed <= 5; ++seed) {
     // 8 cm of jitter on every pose: more makes the generalizer see swerves as corners, as it
     // would on the robot.
-    const model::Graph graph = importers::graph_from_trajectory(drive_along(loop, {0.08, 1.0, 1.0, seed}));
+    const model::Graph graph = importers::import_trajectory(drive_along(loop, {0.08, 1.0, 1.0, seed}));
     EXPECT_EQ(graph.nodes.size(), 4u) << "seed " << seed;
     EXPECT_EQ(graph.corridors.size(), 4u) << "seed " << seed;
     // Means of two or three passes: closer to the true corners than one noisy pass would be.
@@ -262,7 +262,7 @@ TEST(GeneralizerCorners, NoisyLoopDrivenTwiceIsFourNodesAtTheMeansOfItsCorners) 
 
 TEST(GeneralizerCorners, EveryCornerTheLocalizerDetectsIsANode) {
   const auto drive = drive_along({{0, 0}, {25, 0}, {25, 12}, {10, 12}, {10, 30}, {-5, 30}}, {0.05, 1.0, 1.0, 3});
-  const model::Graph graph = importers::graph_from_trajectory(drive);
+  const model::Graph graph = importers::import_trajectory(drive);
   localization::RouteGeneralizer generalizer;
   for (const drives::Sample& s : drive.samples) generalizer.add(s);
   auto corners = generalizer.corners();
@@ -279,7 +279,7 @@ TEST(GeneralizerCorners, LegsAreKeptAsDrivenWithoutTJunctionSplits) {
   // Straight along y = 0, back to the middle and off to the south: the first leg stays one
   // 40 m corridor (as driven), the middle is a node of the later legs only.
   const auto drive = drive_along({{0, 0}, {40, 0}, {20, 0}, {20, -15}});
-  const model::Graph graph = importers::graph_from_trajectory(drive);
+  const model::Graph graph = importers::import_trajectory(drive);
   EXPECT_EQ(graph.nodes.size(), 4u);
   ASSERT_EQ(graph.corridors.size(), 3u);
   const auto [middle, off] = nearest_node(graph, {20, 0});
@@ -289,12 +289,12 @@ TEST(GeneralizerCorners, LegsAreKeptAsDrivenWithoutTJunctionSplits) {
 
 TEST(GeneralizerCorners, ShortDeadEndsAreDroppedAndStillDrivesThatDoNotMoveRefused) {
   const auto drive = drive_along({{0, 0}, {15, 0}, {15, 1.5}, {15, 0}, {30, 0}});
-  const model::Graph graph = importers::graph_from_trajectory(drive);
+  const model::Graph graph = importers::import_trajectory(drive);
   for (const model::Corridor& c : graph.corridors) EXPECT_GE(model::corridor_length(graph, c), 3.0) << c.id;
-  EXPECT_THROW(importers::graph_from_trajectory(drive_along({{0, 0}, {1.5, 0}})), InputError);
+  EXPECT_THROW(importers::import_trajectory(drive_along({{0, 0}, {1.5, 0}})), InputError);
   importers::TrajectoryOptions bad;
   bad.merge_radius_m = -1.0;
-  EXPECT_THROW(importers::graph_from_trajectory(drive, bad), ContractError);
+  EXPECT_THROW(importers::import_trajectory(drive, bad), ContractError);
   EXPECT_DOUBLE_EQ(importers::merge_radius({}), 1.5);
   EXPECT_DOUBLE_EQ(importers::merge_radius(simplify()), 2.5);
 }
@@ -306,7 +306,7 @@ class RealLog : public ::testing::TestWithParam<const char*> {};
 void expect_plausible_building(const drives::Drive& drive, const importers::TrajectoryOptions& options,
                                double min_length) {
   importers::TrajectoryReport report;
-  const model::Graph graph = importers::graph_from_trajectory(drive, options, &report);
+  const model::Graph graph = importers::import_trajectory(drive, options, &report);
   EXPECT_GE(graph.nodes.size(), 8u);
   EXPECT_GT(report.measured_widths, graph.corridors.size() / 3);  // the logs have side readings
   // Most of what was driven is in the graph (repeated passes count once).

@@ -14,6 +14,7 @@
 // graph carries no geo origin (the caller may set one).
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -51,7 +52,7 @@ struct OccupancyMap {
 /// Throws InputError naming the file and line or key: unreadable file, missing or malformed
 /// key, resolution <= 0, thresholds outside [0, 1], image missing, PGM header malformed or
 /// larger than the data, values above maxval, a map without a free cell.
-OccupancyMap read_occupancy_map(const std::string& yaml_path);
+OccupancyMap read_occupancy_map(const std::filesystem::path& yaml_path);
 
 /// build_graph settings for skeleton lines: BuildOptions defaults except snap_tolerance_m 0
 /// (skeleton lines share their end points exactly), straighten_tolerance_m 0.3 (stay close to
@@ -195,7 +196,7 @@ OccupancyImport import_occupancy(const OccupancyMap& map, const OccupancyOptions
                                  const OccupancyProgress& progress = {});
 
 /// read_occupancy_map + import_occupancy.
-OccupancyImport import_occupancy(const std::string& yaml_path, const OccupancyOptions& options = {},
+OccupancyImport import_occupancy(const std::filesystem::path& yaml_path, const OccupancyOptions& options = {},
                                  const OccupancyProgress& progress = {});
 
 }  // namespace routegraph::importers

@@ -48,7 +48,7 @@ enum class TrajectoryCorners {
   simplify,
 };
 
-/// Tuning of graph_from_trajectory. Lengths in metres, angles in degrees.
+/// Tuning of import_trajectory. Lengths in metres, angles in degrees.
 struct TrajectoryOptions {
   /// Corner finder (step 1 of the algorithm).
   TrajectoryCorners corners = TrajectoryCorners::generalizer;
@@ -84,7 +84,7 @@ struct TrajectoryOptions {
   std::string graph_name;
 };
 
-/// What graph_from_trajectory did, for reports.
+/// What import_trajectory did, for reports.
 struct TrajectoryReport {
   std::size_t samples = 0;        ///< samples in the drive
   std::size_t resampled = 0;      ///< poses kept after resampling
@@ -109,7 +109,7 @@ struct TrajectoryReport {
 /// The merge radius in effect: options.merge_radius_m, else the corner finder's default.
 double merge_radius(const TrajectoryOptions& options);
 
-model::Graph graph_from_trajectory(const drives::Drive& truth, const TrajectoryOptions& options = {},
+model::Graph import_trajectory(const drives::Drive& truth, const TrajectoryOptions& options = {},
                                    TrajectoryReport* report = nullptr);
 
 }  // namespace routegraph::importers

@@ -1,0 +1,163 @@
+// The line kinds: osm, geojson, svg, indoorgml. A reader (importers/osm, geojson, svg,
+// indoorgml) makes lines, the topology builder (importers/polylines) the graph; the builder's
+// options are the same for the four kinds.
+#include "internal.hpp"
+#include "routegraph/usage_error.hpp"
+#include "routegraph/importers/geojson_lines.hpp"
+#include "routegraph/importers/indoorgml.hpp"
+#include "routegraph/importers/registry/option_text.hpp"
+#include "routegraph/importers/registry/report_json.hpp"
+
+namespace routegraph::importers::detail {
+namespace {
+
+std::vector<OptionSpec> builder_options() {
+  OptionSpec bend = typed("--bend-deg", "DEG", "degrees: a line turning by more than this gets a node, corridors are straight",
+                          [](ImportOptions& o) { return &o.build.bend_threshold_deg; });
+  bend.min = 0.1;
+  bend.max = 179.9;
+  return {non_negative("--snap", "METRES", "metres: a line end this close to another line joins it there; 0 off",
+                       [](ImportOptions& o) { return &o.build.snap_tolerance_m; }),
+          non_negative("--consolidate", "METRES",
+                       "metres: junctions this close become one node, as OSMnx consolidate_intersections; 0 off",
+                       [](ImportOptions& o) { return &o.build.consolidate_tolerance_m; }),
+          bend,
+          non_negative("--straighten", "METRES", "metres: how far a straight corridor may be from its line",
+                       [](ImportOptions& o) { return &o.build.straighten_tolerance_m; }),
+          non_negative("--min-fragment", "METRES", "metres: shorter dead ends are dropped",
+                       [](ImportOptions& o) { return &o.build.min_fragment_m; }),
+          typed("--keep-all-components", "", "keep every connected component (default: only the largest)",
+                [](ImportOptions& o) { return &o.keep_all_components; })};
+}
+
+OptionSpec line_origin() {
+  return origin_option(false, "LAT,LON of the local frame's origin (default: the data's centre)");
+}
+
+std::optional<model::GeoOrigin> geo_origin(const ImportOptions& options) {
+  if (!options.origin) return std::nullopt;
+  return options.origin->geo;
+}
+
+// The builder's part of every line kind: graph, geo-reference, report entries after the reader's.
+ImportResult build(const std::vector<SourceLine>& lines, const std::optional<model::GeoOrigin>& origin,
+                   const ImportOptions& options, ReportJson reader) {
+  BuildOptions build = options.build;
+  build.keep_largest_component = !options.keep_all_components;
+  if (options.default_width_m) build.default_width_m = options.default_width_m;
+  BuildReport report;
+  ImportResult result;
+  result.graph = build_graph(lines, build, &report);
+  result.report = std::move(reader);
+  if (origin) {
+    result.graph.origin = *origin;
+    result.graph.georeferenced = true;
+  }
+  const ReportJson built = to_json(report);  // a named object: items() of a temporary would dangle
+  for (const auto& [key, value] : built.items()) result.report[key] = value;
+  return result;
+}
+
+Importer line_kind(std::string name, std::string summary, std::string input, std::vector<OptionSpec> own) {
+  Importer importer{std::move(name), std::move(summary), std::move(input), builder_options(), {}};
+  importer.options.insert(importer.options.end(), own.begin(), own.end());
+  return importer;
+}
+
+}  // namespace
+
+Importer osm_importer() {
+  OptionSpec tags;
+  tags.name = "--tags";
+  tags.value_name = "FILTER";
+  tags.help = "ways to keep, 'key=value|value,key'";
+  tags.default_note = "the pedestrian network: " + OsmTagFilter::pedestrian().to_string();
+  tags.parse = [](ImportOptions& o, const std::string& text) { o.osm_tags = OsmTagFilter::parse(text); };
+  OptionSpec skip = typed("--skip-bad-lines", "", "cut ways at nodes missing from the file (counted) instead of failing",
+                          [](ImportOptions& o) { return &o.skip_bad_lines; });
+  Importer importer = line_kind("osm", "OpenStreetMap XML (.osm): ways of the pedestrian network (--tags) -> corridors",
+                                "OpenStreetMap XML file (.osm or .osm.gz)", {tags, line_origin(), skip});
+  importer.run = [](const std::filesystem::path& input, const ImportOptions& options) {
+    OsmOptions osm;
+    osm.skip_bad_ways = options.skip_bad_lines;
+    osm.filter = options.osm_tags;
+    osm.origin = geo_origin(options);
+    if (options.progress)
+      osm.progress = [&](std::size_t done, std::size_t total) {
+        if (total > 0) options.progress(static_cast<double>(done) / static_cast<double>(total));
+      };
+    OsmImport read = read_osm(input, osm);
+    ReportJson reader{{"tag_filter", osm.filter.to_string()}};
+    const ReportJson counts = to_json(read.report);
+    for (const auto& [key, value] : counts.items()) reader[key] = value;
+    return build(read.lines, read.origin, options, std::move(reader));
+  };
+  return importer;
+}
+
+Importer geojson_importer() {
+  Importer importer = line_kind("geojson", "GeoJSON LineString / MultiLineString features in WGS84 -> corridors",
+                                "GeoJSON file of lines (not a graph GeoJSON)", {line_origin()});
+  importer.run = [](const std::filesystem::path& input, const ImportOptions& options) {
+    GeojsonLinesOptions geojson;
+    geojson.origin = geo_origin(options);
+    GeojsonLinesImport read = read_geojson_lines(input, geojson);
+    // A finished graph (node and corridor features with ids) is read as it is, not rebuilt.
+    if (read.report.looks_like_graph_geojson)
+      throw InputError(input.string(), "a graph GeoJSON (nodes and corridors), not lines: read it as it is, e.g. "
+                                       "`routegraph convert " + input.string() + " -o graph.rgx`");
+    return build(read.lines, read.origin, options, to_json(read.report));
+  };
+  return importer;
+}
+
+Importer svg_importer() {
+  OptionSpec scale = positive("--scale", "METRES", "metres per user unit of the root <svg> (after transforms and viewBox)",
+                              [](ImportOptions& o) { return &o.svg.scale_m_per_unit; });
+  scale.default_note = "from data-length-m marks";
+  OptionSpec control;
+  control.name = "--control";
+  control.value_name = "X,Y=LAT,LON";
+  control.help = "twice: geo-reference the drawing (fixes the scale)";
+  control.repeatable = true;
+  control.parse = [](ImportOptions& o, const std::string& text) {
+    const auto eq = text.find('=');
+    if (eq == std::string::npos) throw UsageError("--control '" + text + "': expected X,Y=LAT,LON");
+    const model::Vec2 svg = parse_xy(text.substr(0, eq), "--control X,Y");
+    const std::vector<double> geo = parse_latlon(text.substr(eq + 1), "--control", "X,Y=LAT,LON", 0);
+    o.svg.control_points.push_back({svg, geo[0], geo[1]});
+  };
+  OptionSpec flatten = positive("--flatten", "UNITS", "curve flattening tolerance, user units",
+                                [](ImportOptions& o) { return &o.svg.read.flatten_tolerance; });
+  Importer importer = line_kind("svg", "SVG centre lines (line, polyline, polygon, rect, path; --scale or data-length-m)",
+                                "SVG drawing of centre lines", {scale, control, flatten});
+  importer.run = [](const std::filesystem::path& input, const ImportOptions& options) {
+    if (!options.svg.control_points.empty() && options.svg.control_points.size() != 2)
+      throw UsageError("--control: give exactly two control points (or none)");
+    SvgLines read = read_svg_lines(input, options.svg);
+    return build(read.lines, read.origin, options, to_json(read));
+  };
+  return importer;
+}
+
+Importer indoorgml_importer() {
+  OptionSpec level = typed("--level", "LEVEL", "import only this level (levels from the states' heights)",
+                           [](ImportOptions& o) { return &o.indoorgml_level; });
+  level.default_note = "every level";
+  OptionSpec zone = typed("--utm-zone", "ZONE", "UTM zone (1-60) of coordinates without a CRS",
+                          [](ImportOptions& o) { return &o.indoorgml_utm_zone; });
+  zone.min = 1;
+  zone.max = 60;
+  Importer importer = line_kind("indoorgml", "IndoorGML 1.0.3 navigation network (States, Transitions)",
+                                "IndoorGML 1.0.3 file", {level, zone});
+  importer.run = [](const std::filesystem::path& input, const ImportOptions& options) {
+    IndoorGmlOptions gml;
+    gml.only_level = options.indoorgml_level;
+    gml.utm_zone = options.indoorgml_utm_zone;
+    IndoorGmlLines read = read_indoorgml_lines(input, gml);
+    return build(read.lines, read.origin, options, to_json(read));
+  };
+  return importer;
+}
+
+}  // namespace routegraph::importers::detail
