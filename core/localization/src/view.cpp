@@ -7,7 +7,7 @@
 #include <string>
 #include <tuple>
 
-#include "routegraph/localization/generalizer.hpp"
+#include "routegraph/corners/generalizer.hpp"
 #include "routegraph/model/disjoint_sets.hpp"
 #include "routegraph/model/simplify.hpp"
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "routegraph/drives/drive.hpp"
-#include "routegraph/localization/generalizer.hpp"
+#include "routegraph/corners/generalizer.hpp"
 #include "routegraph/localization/view.hpp"
 #include "routegraph/model/topology.hpp"
 
