@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "routegraph/error.hpp"
+#include "routegraph/model/planar.hpp"
 
 namespace routegraph::localization {
 namespace {
@@ -13,11 +14,8 @@ namespace {
 using model::JunctionIndex;
 using model::kNone;
 
-double angle_difference_deg(double a, double b) {
-  return std::abs(model::wrap_angle((a - b) * std::numbers::pi / 180.0)) * 180.0 / std::numbers::pi;
-}
-
-double wrap_deg(double a) { return model::wrap_angle(a * std::numbers::pi / 180.0) * 180.0 / std::numbers::pi; }
+using model::angle_difference_deg;
+using model::wrap_deg;
 
 // Places whose directions of travel differ by more than this are different estimates.
 constexpr double kSameDirectionDeg = 60.0;

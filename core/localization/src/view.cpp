@@ -9,6 +9,7 @@
 
 #include "routegraph/corners/generalizer.hpp"
 #include "routegraph/model/disjoint_sets.hpp"
+#include "routegraph/model/planar.hpp"
 #include "routegraph/model/simplify.hpp"
 
 namespace routegraph::localization {
@@ -214,7 +215,7 @@ class Builder {
         if (first.forward.empty() || second.forward.empty()) continue;
         if (first.a == second.b) continue;  // would close a loop onto one node
         const double turn = model::wrap_angle(heading_from(second.line, true) - heading_from(first.line, false));
-        if (std::abs(turn) * 180.0 / std::numbers::pi >= options_.straight_max_deg) continue;
+        if (model::rad_to_deg(std::abs(turn)) >= options_.straight_max_deg) continue;
         Edge merged = first;
         merged.b = second.b;
         merged.line.insert(merged.line.end(), second.line.begin() + 1, second.line.end());
@@ -391,10 +392,9 @@ class Builder {
 std::pair<double, double> project(const std::vector<Vec2>& line, const Vec2& p) {
   double best = std::numeric_limits<double>::infinity(), offset = 0.0, walked = 0.0;
   for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const Vec2 d = line[i + 1] - line[i];
-    const double length = d.norm();
-    const double u = length > 0.0 ? std::clamp((p - line[i]).dot(d) / (length * length), 0.0, 1.0) : 0.0;
-    const double distance = (p - (line[i] + u * d)).norm();
+    const double length = (line[i + 1] - line[i]).norm();
+    const double u = model::project_param(p, line[i], line[i + 1]);
+    const double distance = (p - (line[i] + u * (line[i + 1] - line[i]))).norm();
     if (distance < best) best = distance, offset = walked + u * length;
     walked += length;
   }
