@@ -29,5 +29,7 @@ Registration register_localize(CLI::App& app, const Context& context);
 Registration register_simulate(CLI::App& app, const Context& context);
 Registration register_check(CLI::App& app, const Context& context);
 Registration register_degrade(CLI::App& app, const Context& context);
+Registration register_integrate(CLI::App& app, const Context& context);
+Registration register_check_integration(CLI::App& app, const Context& context);
 
 }  // namespace routegraph::cli

@@ -1,0 +1,189 @@
+// Place integration on synthetic drives whose true structure is known.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <map>
+#include <set>
+
+#include "drive_fixture.hpp"
+#include "routegraph/error.hpp"
+#include "routegraph/integration/integrator.hpp"
+
+namespace routegraph::testing {
+namespace {
+
+using integration::Integrator;
+using model::Vec2;
+
+Integrator& run(Integrator& integrator, const std::vector<drives::Sample>& samples) {
+  for (const auto& s : samples) integrator.add(s);
+  integrator.finish();
+  return integrator;
+}
+
+/// Cycle rank of a graph: corridors - nodes + components.
+long cycle_rank(const model::Graph& g) {
+  std::map<std::string, std::string> parent;
+  for (const auto& n : g.nodes) parent[n.id] = n.id;
+  std::function<std::string(const std::string&)> find = [&](const std::string& x) {
+    return parent[x] == x ? x : parent[x] = find(parent[x]);
+  };
+  for (const auto& c : g.corridors) parent[find(c.from)] = find(c.to);
+  long components = 0;
+  for (const auto& n : g.nodes) components += find(n.id) == n.id;
+  return static_cast<long>(g.corridors.size()) - static_cast<long>(g.nodes.size()) + components;
+}
+
+/// The nearest grown place to each true place must be within `tolerance`, and distinct.
+void expect_places_at(const model::Graph& g, const std::vector<Vec2>& truth, double tolerance) {
+  std::set<std::string> used;
+  for (const auto& t : truth) {
+    const model::Node* best = nullptr;
+    for (const auto& n : g.nodes)
+      if (!best || (n.position - t).norm() < (best->position - t).norm()) best = &n;
+    ASSERT_NE(best, nullptr);
+    EXPECT_LT((best->position - t).norm(), tolerance) << "no place near (" << t.x() << ", " << t.y() << ")";
+    EXPECT_TRUE(used.insert(best->id).second) << best->id << " stands for two true places";
+  }
+}
+
+const std::vector<Vec2> kSquare{{0, 0}, {20, 0}, {20, 20}, {0, 20}};
+
+TEST(Integrator, LoopDrivenTwiceClosesAndDuplicatesNoPlace) {
+  DriveOptions drive;
+  drive.drift_deg_per_m = 0.05;  // 4 deg of heading drift per lap
+  Integrator integrator;
+  run(integrator, drive_through(laps(kSquare, 3), drive));
+  const model::Graph g = integrator.graph();
+  EXPECT_EQ(g.nodes.size(), 4u);
+  EXPECT_EQ(g.corridors.size(), 4u);
+  EXPECT_EQ(cycle_rank(g), 1);
+  EXPECT_GE(integrator.closures_made(), 7u);
+  EXPECT_EQ(integrator.closures_undone(), 0u);
+  expect_places_at(g, kSquare, 3.0);
+  for (const auto& c : g.corridors) {
+    ASSERT_TRUE(c.measured_length);
+    EXPECT_NEAR(*c.measured_length, 20.0, 1.5) << c.id;
+    ASSERT_TRUE(c.width);
+    EXPECT_NEAR(*c.width, 1.6, 0.2) << c.id;
+  }
+}
+
+TEST(Integrator, TraceNamesThePlaceAtEveryVisit) {
+  Integrator integrator;
+  const auto samples = drive_through(laps(kSquare, 2));
+  run(integrator, samples);
+  const auto trace = integrator.trace();
+  ASSERT_EQ(trace.size(), samples.size());
+  const model::Graph g = integrator.graph();
+  // At the sample nearest to (20, 0) on the second lap the robot is at a place, and that place
+  // is where the first lap's turn at (20, 0) was.
+  std::set<std::string> at_corner;
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    if ((Vec2(samples[i].x, samples[i].y) - Vec2(20, 0)).norm() < 0.05) at_corner.insert(trace[i].node);
+  EXPECT_EQ(at_corner.size(), 1u);
+  EXPECT_FALSE(at_corner.begin()->empty());
+  // Mid-corridor: no node, and a corridor of the graph.
+  const auto& mid = trace[samples.size() / 2 + 50];
+  EXPECT_FALSE(mid.from.empty());
+}
+
+TEST(Integrator, FigureEight) {
+  // Two squares sharing the crossing X = (20, 20), where the robot turns left from one loop into
+  // the other: south, west, north, east (turning right), at X north, east, south, west.
+  const std::vector<Vec2> eight{{20, 20}, {20, 0}, {0, 0}, {0, 20}, {20, 20}, {20, 40}, {40, 40}, {40, 20}};
+  DriveOptions drive;
+  drive.drift_deg_per_m = 0.03;
+  Integrator integrator;
+  auto path = laps(eight, 2);
+  path.push_back({20, 0});
+  run(integrator, drive_through(path, drive));
+  const model::Graph g = integrator.graph();
+  const std::vector<Vec2> truth{{20, 0}, {0, 0}, {0, 20}, {20, 40}, {40, 40}, {40, 20}, {20, 20}};
+  EXPECT_EQ(g.nodes.size(), truth.size());
+  expect_places_at(g, truth, 3.0);
+  EXPECT_EQ(g.corridors.size(), 8u);
+  EXPECT_EQ(cycle_rank(g), 2);
+  EXPECT_EQ(integrator.closures_undone(), 0u);
+}
+
+TEST(Integrator, UnknownWingIsAddedToASeedGraph) {
+  model::Graph seed;
+  seed.name = "square";
+  const char* ids[] = {"a", "b", "c", "d"};
+  for (int i = 0; i < 4; ++i) seed.nodes.push_back({ids[i], std::nullopt, kSquare[i], std::nullopt});
+  for (int i = 0; i < 4; ++i) {
+    model::Corridor c;
+    c.id = std::string(ids[i]) + ids[(i + 1) % 4];
+    c.from = ids[i];
+    c.to = ids[(i + 1) % 4];
+    c.width = 1.6;
+    seed.corridors.push_back(c);
+  }
+  // Round the known square, then north from c into an unknown wing: (20, 40) -> (35, 40), back.
+  std::vector<Vec2> path = laps(kSquare, 1);
+  path.insert(path.end(), {{20, 0}, {20, 20}, {20, 40}, {35, 40}, {20, 40}, {20, 20}, {0, 20}});
+  Integrator integrator({}, &seed);
+  run(integrator, drive_through(path));
+  const model::Graph g = integrator.graph();
+  for (const char* id : ids) EXPECT_NE(g.find_node(id), nullptr) << id;
+  for (const auto& c : seed.corridors) EXPECT_NE(g.find_corridor(c.id), nullptr) << c.id;
+  EXPECT_EQ(g.nodes.size(), 6u);  // the seed's four, (20, 40) and the wing's dead end (35, 40)
+  expect_places_at(g, {{0, 0}, {20, 0}, {20, 20}, {0, 20}, {20, 40}, {35, 40}}, 3.0);
+  EXPECT_EQ(integrator.current_place().value_or(""), "c");  // the last turn; the drive ends towards d
+}
+
+TEST(Integrator, UTurnMidCorridorIsNoPlace) {
+  // A lap, then half-way along (0,0)->(20,0), turn around, back to (0, 0) and on north.
+  std::vector<Vec2> path = laps(kSquare, 1);
+  path.insert(path.end(), {{10, 0}, {0, 0}, {0, 20}, {20, 20}});
+  Integrator integrator;
+  run(integrator, drive_through(path));
+  const model::Graph g = integrator.graph();
+  EXPECT_EQ(g.nodes.size(), 4u);
+  EXPECT_EQ(g.corridors.size(), 4u);
+  expect_places_at(g, kSquare, 3.0);
+}
+
+TEST(Integrator, WrongClosureIsUndoneByLaterEvidence) {
+  // Two dead-end stubs 2.5 m apart: (10, 0)-(10, -8) and (12.5, 0)-(12.5, -8)... The robot
+  // drives a 40 x 20 loop with stubs hanging south at x = 10 and x = 12.5 m. Arriving at the
+  // second stub's end, the first stub's end is within the position tolerance, so "the same dead
+  // end again" is the best explanation, until the walk back north meets the loop 2.5 m east of
+  // where that hypothesis expects the first stub's junction.
+  const std::vector<Vec2> path{{0, 0},   {10, 0},  {10, -8}, {10, 0},  {12.5, 0}, {12.5, -8}, {12.5, 0},
+                               {40, 0},  {40, 20}, {0, 20},  {0, 0},   {10, 0},   {10, -8},  {10, 0},
+                               {12.5, 0}, {12.5, -8}, {12.5, 0}, {40, 0}, {40, 20}};
+  Integrator integrator;
+  run(integrator, drive_through(path));
+  const model::Graph g = integrator.graph();
+  EXPECT_GE(integrator.closures_made(), 1u);
+  expect_places_at(g, {{10, -8}, {12.5, -8}, {40, 0}, {40, 20}, {0, 20}}, 2.0);
+}
+
+TEST(Integrator, RejectsAGeoReferencedSeed) {
+  model::Graph seed;
+  seed.name = "campus";
+  seed.georeferenced = true;
+  seed.origin = model::GeoOrigin{30.38, -97.72, 0.0};
+  EXPECT_THROW(Integrator({}, &seed), InputError);
+}
+
+TEST(Integrator, RejectsOptionsOutOfRange) {
+  integration::IntegratorOptions o;
+  o.new_place_factor = 0.0;
+  EXPECT_THROW(Integrator{o}, ContractError);
+}
+
+TEST(Integrator, RealTimeOnANoisyLongDrive) {
+  DriveOptions drive;
+  drive.drift_deg_per_m = 0.1;
+  Integrator integrator;
+  const auto samples = drive_through(laps(kSquare, 20), drive);  // 1.6 km
+  run(integrator, samples);
+  EXPECT_LE(integrator.hypotheses().size(), integrator.options().max_hypotheses);
+  EXPECT_LE(integrator.graph().nodes.size(), 6u);
+}
+
+}  // namespace
+}  // namespace routegraph::testing
