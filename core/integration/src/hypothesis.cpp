@@ -36,6 +36,21 @@ double angle_fit(const IntegratorOptions& o, double a_deg, double b_deg) {
   return o.localizer.angle(std::fabs(wrap_deg(a_deg - b_deg)));
 }
 
+/// Whether place `at` has a corridor within 30 deg of the direction towards place `towards`.
+bool parallel_corridor(const Hypothesis& h, int at, int towards) {
+  const Vec2 d = h.places[towards].pos - h.places[at].pos;
+  if (d.norm() < 1.0) return false;
+  for (const Edge& e : h.edges) {
+    if (e.a != at && e.b != at) continue;
+    const int other = e.a == at ? e.b : e.a;
+    if (other == towards) continue;
+    const Vec2 f = h.places[other].pos - h.places[at].pos;
+    if (f.norm() < 1.0) continue;
+    if (std::fabs(wrap_deg(direction_deg(d) - direction_deg(f))) < 30.0) return true;
+  }
+  return false;
+}
+
 struct Passed {
   int place;
   double along;  // metres from the segment's start
@@ -223,12 +238,19 @@ void closure(const Context& c, int q, std::vector<Hypothesis>& out) {
   const ChainFit fit = chain_fit(h, chain);
   const double measured = c.on_chain(h, chain);
   double factor = c.position_fit(q) * c.direction_fit(h.start, target) * passing_factor(h, passed, o);
+  // A dead end is only revisited by turning around there.
+  if (h.places[q].dead_end && std::fabs(c.corner.angle_deg) < o.uturn_deg) factor *= o.localizer.phantom_factor;
   if (chain.size() < 2) {
     // back at the place the robot left before turning around
     factor *= length_fit(o, c.corner.length, (target - h.start).norm());
   } else {
     factor *= length_fit(o, measured, fit.total);
-    if (!fit.known) factor *= o.new_corridor_factor;
+    if (!fit.known) {
+      factor *= o.new_corridor_factor;
+      // A new corridor arriving at q along one that q already has would be that corridor.
+      if (h.find_edge(chain[chain.size() - 2], q) < 0 && parallel_corridor(h, q, chain[chain.size() - 2]))
+        factor *= o.on_corridor_factor;
+    }
   }
   Hypothesis n = h;
   add_chain(n, chain, fit, measured, c.corner.width);
@@ -236,8 +258,9 @@ void closure(const Context& c, int q, std::vector<Hypothesis>& out) {
   n.visits.push_back({c.corner.odometer, q});
   n.closures.push_back(c.corner.index);
   update_stub(n, q, false, c.corner, o);
-  // Re-anchor: along a known corridor of some length the heading is corrected too.
-  if (fit.known && chain.size() >= 2 && c.corner.length >= 5.0 && c.has_direction)
+  // Re-anchor: after a segment of some length the heading is corrected too (the chord between
+  // two known places is a better direction than the odometry's).
+  if (c.corner.length >= 3.0 && c.has_direction)
     n.phi += std::remainder((direction_deg(target - h.start) - direction_deg(c.measured)) * std::numbers::pi / 180.0,
                             2.0 * std::numbers::pi);
   n.shift = target - rotate(c.corner.odom, n.phi);
@@ -271,6 +294,17 @@ void new_place(const Context& c, const std::vector<std::pair<double, int>>& near
   n.drift_m += c.corner.length;
   n.last = id;
   n.loose = false;
+  n.start = c.p;
+  push(out, std::move(n), factor);
+}
+
+/// The corner is the rest of the turn at the last place (a wide or chamfered junction that the
+/// generalizer split into two corners close together, the localizer's short corridors).
+void same_place(const Context& c, std::vector<Hypothesis>& out) {
+  const double factor = localization::Sigmoid{0.5 * c.o.localizer.short_corridor_m, 0.4}(c.corner.length);
+  if (factor < 1e-3) return;
+  Hypothesis n = c.h;
+  n.visits.push_back({c.corner.odometer, n.last});
   n.start = c.p;
   push(out, std::move(n), factor);
 }
@@ -334,7 +368,8 @@ std::vector<Hypothesis> branch(const Hypothesis& h, const CornerEvent& corner, c
     closure(c, q, out);
     ++tried;
   }
-  if (!corner.first && std::fabs(corner.angle_deg) >= options.uturn_deg) uturn(c, out);
+  if (!h.loose && h.last >= 0) same_place(c, out);
+  if (std::fabs(corner.angle_deg) >= options.uturn_deg) uturn(c, out);
   return out;
 }
 

@@ -1,6 +1,7 @@
 // Place integration on synthetic drives whose true structure is known.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <set>
@@ -8,6 +9,9 @@
 #include "drive_fixture.hpp"
 #include "routegraph/error.hpp"
 #include "routegraph/integration/integrator.hpp"
+#include "routegraph/integration/score.hpp"
+#include "routegraph/io/formats.hpp"
+#include "routegraph/simulation/simulate.hpp"
 
 namespace routegraph::testing {
 namespace {
@@ -146,19 +150,21 @@ TEST(Integrator, UTurnMidCorridorIsNoPlace) {
 }
 
 TEST(Integrator, WrongClosureIsUndoneByLaterEvidence) {
-  // Two dead-end stubs 2.5 m apart: (10, 0)-(10, -8) and (12.5, 0)-(12.5, -8)... The robot
-  // drives a 40 x 20 loop with stubs hanging south at x = 10 and x = 12.5 m. Arriving at the
-  // second stub's end, the first stub's end is within the position tolerance, so "the same dead
-  // end again" is the best explanation, until the walk back north meets the loop 2.5 m east of
-  // where that hypothesis expects the first stub's junction.
-  const std::vector<Vec2> path{{0, 0},   {10, 0},  {10, -8}, {10, 0},  {12.5, 0}, {12.5, -8}, {12.5, 0},
-                               {40, 0},  {40, 20}, {0, 20},  {0, 0},   {10, 0},   {10, -8},  {10, 0},
-                               {12.5, 0}, {12.5, -8}, {12.5, 0}, {40, 0}, {40, 20}};
+  // A simulated office drive with the simulator's default odometry error: on the way some
+  // closures are the best explanation for a while and are then given up for another hypothesis;
+  // the final graph merges no two real places (no place's visits more than 5 m apart in truth).
+  const model::Graph graph = io::read_graph(std::filesystem::path(ROUTEGRAPH_SOURCE_DIR) / "graphs/office-floor.rgx");
+  const model::Topology topology(graph);
+  const auto sim = simulation::simulate(topology, simulation::random_walk(topology, 1500.0, 2), {}, {}, 2);
   Integrator integrator;
-  run(integrator, drive_through(path));
-  const model::Graph g = integrator.graph();
-  EXPECT_GE(integrator.closures_made(), 1u);
-  expect_places_at(g, {{10, -8}, {12.5, -8}, {40, 0}, {40, 20}, {0, 20}}, 2.0);
+  run(integrator, sim.drive.samples);
+  std::vector<Vec2> truth;
+  for (const auto& t : sim.truth) truth.emplace_back(t.x, t.y);
+  const auto score = integration::score(integrator.graph(), integrator.trace(), truth);
+  EXPECT_GE(integrator.closures_undone(), 1u);
+  EXPECT_GT(integrator.closures_made(), integrator.closures_undone());
+  EXPECT_EQ(score.wrong_closures, 0u);
+  EXPECT_GT(score.closed_returns, score.real_returns / 2);
 }
 
 TEST(Integrator, RejectsAGeoReferencedSeed) {

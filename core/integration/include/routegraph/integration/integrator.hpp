@@ -43,7 +43,7 @@ struct IntegratorOptions {
   /// Metres: where the robot is in a hypothesis' map frame is known to max(min_radius_m,
   /// drift_per_m * metres driven since its last closure); a place that far away fits with 0.5.
   double min_radius_m = 3.0;
-  double drift_per_m = 0.06;
+  double drift_per_m = 0.12;
   /// Shape of the position fit: Sigmoid{1, position_slope} of distance / radius.
   double position_slope = 0.2;
   /// Metres: a known place this close to a straight segment (between its ends) was passed
