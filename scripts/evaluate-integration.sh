@@ -57,7 +57,7 @@ header
 for graph in campus office-floor; do
   info=$("$rg" info "graphs/$graph.rgx" --json)
   nodes=$(python3 -c 'import json,sys; print(json.loads(sys.argv[1])["nodes"])' "$info")
-  corridors=$(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d.get("corridors_physical", d.get("corridors")))' "$info")
+  corridors=$(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["physical_corridors"])' "$info")
   metres=$([ "$graph" = campus ] && echo 6000 || echo 1500)
   for seed in $seeds; do
     "$rg" -q simulate "graphs/$graph.rgx" --random-walk "$metres" --seed "$seed" -o "$work/drive.log" --truth "$work/truth.csv"

@@ -33,8 +33,9 @@ struct IntegratorOptions {
   /// as the localizer judges a corner against a junction.
   localization::LocalizerOptions localizer;
   /// Prior factor for "this corner is a place the map does not hold yet" (the counterpart of the
-  /// localizer's phantom factor: an explanation that needs new structure).
-  double new_place_factor = 0.1;
+  /// localizer's phantom factor: an explanation that needs new structure). 0.03: of 0.01-0.1, the
+  /// fewest wrong and missed closures on the simulated office and campus drives.
+  double new_place_factor = 0.03;
   /// Factor for a new corridor between two places the map already holds.
   double new_corridor_factor = 0.3;
   /// Factor for a new place on a known corridor's interior (the corridor is split there): a
