@@ -16,6 +16,7 @@ rg_module_tests(graphs routegraph::io routegraph::validation routegraph::model)
 rg_module_tests(drives routegraph::drives)
 rg_module_tests(corners routegraph::corners routegraph::drives)
 rg_module_tests(localization routegraph::localization routegraph::drives routegraph::simulation routegraph::io)
+rg_module_tests(integration routegraph::integration routegraph::simulation routegraph::io)
 rg_module_tests(simulation routegraph::simulation routegraph::io)
 rg_module_tests(evaluation routegraph::evaluation routegraph::simulation routegraph::localization routegraph::io)
 # Importers: one executable per module (tests/unit/importers_<module>).
