@@ -46,22 +46,55 @@ std::optional<std::size_t> side_beam(double start, double step, std::size_t beam
   return static_cast<std::size_t>(index);
 }
 
-class CarmenParser {
+// Batch: every line first, then the samples (poses from ODOM lines if the log has any).
+// Streaming: samples as soon as they are final (see IncrementalReader in incremental.hpp).
+class CarmenParser final : public LineParser {
  public:
-  CarmenParser(LineSource& lines, const ReadOptions& options)
-      : lines_(lines), options_(options), bad_(drive_, options.skip_bad_lines), clock_(drive_) {
-    drive_.source = lines.name();
+  CarmenParser(std::string source, const ReadOptions& options, bool streaming)
+      : options_(options), streaming_(streaming), bad_(drive_, options.skip_bad_lines), clock_(drive_) {
+    drive_.source = std::move(source);
   }
 
-  Drive run() {
-    std::string line;
-    while (lines_.next(line)) parse_line(line);
-    build_samples();
-    return std::move(drive_);
+  void add_line(std::string_view line, int number, std::vector<Sample>& out) override {
+    number_ = number;
+    parse_line(line);
+    if (streaming_) drain(out, false);
   }
+
+  void finish(std::vector<Sample>& out) override {
+    drive_.no_return_range =
+        options_.no_return_range > 0.0 ? options_.no_return_range
+                                       : (param_max_ > 0.0 ? param_max_ : kDefaultNoReturnRange);
+    if (streaming_) drain(out, true);
+    else build_samples(out);
+  }
+
+  Drive& drive() override { return drive_; }
 
  private:
-  void parse_line(const std::string& line) {
+  void drain(std::vector<Sample>& out, bool final) {
+    if (drive_.odom_lines == 0) {  // no ODOM line yet: the laser lines carry the poses
+      drive_.pose_source = PoseSource::laser_lines;
+      for (std::size_t i = emitted_lasers_; i < lasers_.size(); ++i) out.push_back(sample_from(lasers_[i].pose, &lasers_[i]));
+      if (lasers_.size() > 1) lasers_.erase(lasers_.begin(), lasers_.end() - 1);  // the last pairs the first ODOM
+      emitted_lasers_ = lasers_.size();
+      return;
+    }
+    drive_.pose_source = PoseSource::odom_lines;
+    std::size_t done = 0;
+    for (; done < odoms_.size(); ++done) {  // an ODOM sample is final once a later laser line is known
+      const Pose& pose = odoms_[done];
+      if (!final && (lasers_.empty() || lasers_.back().pose.order < pose.order)) break;
+      out.push_back(sample_from(pose, nearest_laser(pose, cursor_)));
+    }
+    odoms_.erase(odoms_.begin(), odoms_.begin() + static_cast<std::ptrdiff_t>(done));
+    if (cursor_ > 1) {  // keep the laser line before the cursor: it may be the nearest of the next pose
+      lasers_.erase(lasers_.begin(), lasers_.begin() + static_cast<std::ptrdiff_t>(cursor_ - 1));
+      cursor_ = 1;
+    }
+  }
+
+  void parse_line(std::string_view line) {
     const auto tokens = split_whitespace(line);
     if (tokens.empty() || tokens.front().front() == '#') {
       ++drive_.ignored_lines;
@@ -75,7 +108,7 @@ class CarmenParser {
     else if (type == "PARAM") problem = parse_param(tokens);
     else if (is_message_type(type)) ++drive_.ignored_lines;
     else problem = "not a CARMEN message (expected a message type such as ODOM or FLASER)";
-    if (problem) bad_.report(lines_.name(), lines_.line_number(), *problem);
+    if (problem) bad_.report(drive_.source, number_, *problem);
   }
 
   Pose make_pose(double t, double x, double y, double theta) {
@@ -208,24 +241,23 @@ class CarmenParser {
     return best;
   }
 
-  void build_samples() {
-    drive_.no_return_range =
-        options_.no_return_range > 0.0 ? options_.no_return_range
-                                       : (param_max_ > 0.0 ? param_max_ : kDefaultNoReturnRange);
+  void build_samples(std::vector<Sample>& out) {
     if (!odoms_.empty()) {
       drive_.pose_source = PoseSource::odom_lines;
-      drive_.samples.reserve(odoms_.size());
+      out.reserve(out.size() + odoms_.size());
       std::size_t cursor = 0;
-      for (const Pose& pose : odoms_) drive_.samples.push_back(sample_from(pose, nearest_laser(pose, cursor)));
+      for (const Pose& pose : odoms_) out.push_back(sample_from(pose, nearest_laser(pose, cursor)));
     } else {
       drive_.pose_source = PoseSource::laser_lines;
-      drive_.samples.reserve(lasers_.size());
-      for (const LaserLine& laser : lasers_) drive_.samples.push_back(sample_from(laser.pose, &laser));
+      out.reserve(out.size() + lasers_.size());
+      for (const LaserLine& laser : lasers_) out.push_back(sample_from(laser.pose, &laser));
     }
   }
 
-  LineSource& lines_;
-  const ReadOptions& options_;
+  const ReadOptions options_;
+  const bool streaming_;
+  int number_ = 0;
+  std::size_t emitted_lasers_ = 0, cursor_ = 0;
   Drive drive_;
   BadLines bad_;
   TimeKeeper clock_;
@@ -237,8 +269,8 @@ class CarmenParser {
 
 }  // namespace
 
-Drive read_carmen(LineSource& lines, const ReadOptions& options) {
-  return CarmenParser(lines, options).run();
+std::unique_ptr<LineParser> make_carmen_parser(std::string source, const ReadOptions& options, bool streaming) {
+  return std::make_unique<CarmenParser>(std::move(source), options, streaming);
 }
 
 }  // namespace routegraph::drives::detail

@@ -29,54 +29,65 @@ bool parse_range(std::string_view field, std::optional<double>& range) {
   return true;
 }
 
-}  // namespace
+class CsvParser final : public LineParser {
+ public:
+  CsvParser(std::string source, const ReadOptions& options) : bad_(drive_, options.skip_bad_lines) {
+    drive_.source = std::move(source);
+    drive_.pose_source = PoseSource::csv;
+  }
 
-Drive read_csv(LineSource& lines, const ReadOptions& options) {
-  Drive drive;
-  drive.source = lines.name();
-  drive.pose_source = PoseSource::csv;
-  BadLines bad(drive, options.skip_bad_lines);
-  bool header_seen = false;
-  std::string line;
-  while (lines.next(line)) {
+  void add_line(std::string_view line, int number, std::vector<Sample>& out) override {
     const std::string_view text = trim(line);
     if (text.empty() || text.front() == '#') {
-      ++drive.ignored_lines;
-      continue;
+      ++drive_.ignored_lines;
+      return;
     }
-    if (!header_seen) {
+    if (!header_seen_) {
       // A missing header is never skipped: without it the columns are unknown.
       if (!is_header(text))
-        throw InputError(lines.name(), lines.line_number(), "",
-                         "expected the CSV drive header t,x,y,theta,left,right");
-      header_seen = true;
-      continue;
+        throw InputError(drive_.source, number, "", "expected the CSV drive header t,x,y,theta,left,right");
+      header_seen_ = true;
+      return;
     }
     const auto fields = split_trimmed(text, ',');
     if (fields.size() != std::size(kColumns)) {
-      bad.report(lines.name(), lines.line_number(),
-                 "expected 6 fields t,x,y,theta,left,right, has " + std::to_string(fields.size()));
-      continue;
+      bad_.report(drive_.source, number, "expected 6 fields t,x,y,theta,left,right, has " + std::to_string(fields.size()));
+      return;
     }
     Sample s;
-    if (!parse_finite(fields[0], s.t) || !parse_finite(fields[1], s.x) ||
-        !parse_finite(fields[2], s.y) || !parse_finite(fields[3], s.theta)) {
-      bad.report(lines.name(), lines.line_number(), "t, x, y and theta must be finite numbers");
-      continue;
+    if (!parse_finite(fields[0], s.t) || !parse_finite(fields[1], s.x) || !parse_finite(fields[2], s.y) ||
+        !parse_finite(fields[3], s.theta)) {
+      bad_.report(drive_.source, number, "t, x, y and theta must be finite numbers");
+      return;
     }
     if (!parse_range(fields[4], s.left) || !parse_range(fields[5], s.right)) {
-      bad.report(lines.name(), lines.line_number(),
-                 "left and right must be empty (no return) or positive numbers of metres");
-      continue;
+      bad_.report(drive_.source, number, "left and right must be empty (no return) or positive numbers of metres");
+      return;
     }
-    if (!drive.samples.empty() && s.t < drive.samples.back().t) {
-      bad.report(lines.name(), lines.line_number(),
-                 "time goes backwards (t " + std::string(fields[0]) + " is before the previous sample)");
-      continue;
+    if (any_ && s.t < last_t_) {
+      bad_.report(drive_.source, number,
+                  "time goes backwards (t " + std::string(fields[0]) + " is before the previous sample)");
+      return;
     }
-    drive.samples.push_back(s);
+    any_ = true;
+    last_t_ = s.t;
+    out.push_back(s);
   }
-  return drive;
+
+  void finish(std::vector<Sample>&) override {}
+  Drive& drive() override { return drive_; }
+
+ private:
+  Drive drive_;
+  BadLines bad_;
+  bool header_seen_ = false, any_ = false;
+  double last_t_ = 0.0;
+};
+
+}  // namespace
+
+std::unique_ptr<LineParser> make_csv_parser(std::string source, const ReadOptions& options) {
+  return std::make_unique<CsvParser>(std::move(source), options);
 }
 
 }  // namespace routegraph::drives::detail

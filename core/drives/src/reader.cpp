@@ -20,7 +20,7 @@ bool starts_with_csv_header(const std::filesystem::path& path) {
   while (lines.next(line)) {
     std::string_view text = detail::trim(line);
     if (text.empty() || text.front() == '#') continue;
-    return text.substr(0, 2) == "t," || text.substr(0, 2) == "t ";
+    return detail::looks_like_csv_header(text);
   }
   return false;
 }
@@ -36,12 +36,20 @@ DriveFormat choose_format(const std::filesystem::path& path) {
 
 }  // namespace
 
+bool detail::looks_like_csv_header(std::string_view text) { return text.substr(0, 2) == "t," || text.substr(0, 2) == "t "; }
+
 Drive read_drive(const std::filesystem::path& path, const ReadOptions& options) {
   detail::LineSource lines(path);  // opens first so that a missing file is reported as such
   DriveFormat format = options.format;
   if (format == DriveFormat::automatic) format = choose_format(path);
-  Drive drive = format == DriveFormat::csv ? detail::read_csv(lines, options)
-                                           : detail::read_carmen(lines, options);
+  auto parser = format == DriveFormat::csv ? detail::make_csv_parser(lines.name(), options)
+                                          : detail::make_carmen_parser(lines.name(), options, false);
+  std::vector<Sample> samples;
+  std::string line;
+  while (lines.next(line)) parser->add_line(line, lines.line_number(), samples);
+  parser->finish(samples);
+  Drive drive = std::move(parser->drive());
+  drive.samples = std::move(samples);
   if (drive.samples.empty()) {
     throw InputError(lines.name(), lines.line_number() == 0
                                        ? "empty file: holds no samples"

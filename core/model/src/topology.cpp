@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "routegraph/error.hpp"
+#include "routegraph/model/corridor_index.hpp"
 
 namespace routegraph::model {
 namespace {
@@ -63,14 +64,6 @@ std::span<const std::uint32_t> csr_row(const std::vector<std::uint32_t>& offsets
                                        const std::vector<std::uint32_t>& list, std::size_t key) {
   if (key + 1 >= offsets.size()) throw ContractError("index " + std::to_string(key) + " out of range");
   return {list.data() + offsets[key], list.data() + offsets[key + 1]};
-}
-
-// Closest point to p on segment ab; returns parameter t in [0, 1].
-double project(const Vec2& a, const Vec2& b, const Vec2& p) {
-  const Vec2 d = b - a;
-  const double len2 = d.squaredNorm();
-  if (len2 == 0.0) return 0.0;
-  return std::clamp((p - a).dot(d) / len2, 0.0, 1.0);
 }
 
 }  // namespace
@@ -242,22 +235,7 @@ std::string Topology::junction_label(JunctionIndex j) const {
 }
 
 std::optional<CorridorPoint> Topology::nearest_corridor(const Vec2& p) const {
-  std::optional<CorridorPoint> best;
-  for (DirectedIndex c = 0; c < corridors_.size(); ++c) {
-    const DirectedCorridor& corridor = corridors_[c];
-    if (!corridor.forward && corridor.reverse != kNone) continue;  // same line as its forward twin
-    double along = 0.0;
-    for (std::size_t k = 1; k < corridor.polyline.size(); ++k) {
-      const Vec2& a = corridor.polyline[k - 1];
-      const Vec2& b = corridor.polyline[k];
-      const double t = project(a, b, p);
-      const Vec2 q = a + t * (b - a);
-      const double distance = (q - p).norm();
-      if (!best || distance < best->distance) best = CorridorPoint{c, along + t * (b - a).norm(), distance, q};
-      along += (b - a).norm();
-    }
-  }
-  return best;
+  return CorridorIndex(*this).nearest(p);  // one home for nearest-corridor queries
 }
 
 Vec2 Topology::point_at(DirectedIndex c, double offset) const {

@@ -98,8 +98,9 @@ class Topology {
   std::string junction_label(JunctionIndex j) const;
 
   /// Nearest point on any directed corridor (both directions of a pair are equally near: the
-  /// forward/first one is returned). nullopt if the graph has no corridor. Linear in the
-  /// number of corridors.
+  /// forward/first one is returned). nullopt if the graph has no corridor. Builds a
+  /// CorridorIndex (corridor_index.hpp) each call, linear in the number of corridors: for many
+  /// queries build the index once.
   std::optional<CorridorPoint> nearest_corridor(const Vec2& p) const;
   /// The point `offset` metres along directed corridor c, measured along its polyline and
   /// clamped to [0, polyline length]. Throws ContractError for an unknown corridor.
