@@ -6,7 +6,7 @@ target_include_directories(routegraph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(routegraph PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(routegraph PRIVATE ROUTEGRAPH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(routegraph PRIVATE routegraph::io routegraph::validation routegraph::geo
-                      routegraph::localization routegraph::simulation routegraph::drives routegraph::evaluation
+                      routegraph::localization routegraph::routing routegraph::simulation routegraph::drives routegraph::evaluation
                       routegraph::importers_trajectory routegraph::importers_polylines routegraph::importers_osm
                       routegraph::importers_geojson routegraph::importers_svg routegraph::importers_indoorgml routegraph::importers_occupancy
                       routegraph::importers_walls

@@ -29,5 +29,7 @@ Registration register_localize(CLI::App& app, const Context& context);
 Registration register_simulate(CLI::App& app, const Context& context);
 Registration register_check(CLI::App& app, const Context& context);
 Registration register_degrade(CLI::App& app, const Context& context);
+Registration register_route(CLI::App& app, const Context& context);  // route assistant: route, assist
+Registration register_assist(CLI::App& app, const Context& context);
 
 }  // namespace routegraph::cli

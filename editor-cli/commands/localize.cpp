@@ -1,12 +1,17 @@
 // routegraph localize GRAPH DRIVE -o TRACE.csv [--every N] [--svg FILE] [--skip-bad-lines]
-// Global localization (uniform initial belief) of a recorded drive on a route graph.
+// routegraph localize GRAPH DRIVE|- --stream
+// Global localization (uniform initial belief) of a recorded drive on a route graph; with
+// --stream, of drive lines as they arrive, one JSON line per estimate change.
 #include <cmath>
 #include <iostream>
 #include <limits>
 
 #include "commands/commands.hpp"
+#include "commands/live.hpp"
 #include "progress.hpp"
 #include "trace_picture.hpp"
+#include "routegraph/drives/incremental.hpp"
+#include "routegraph/drives/line_source.hpp"
 #include "routegraph/drives/reader.hpp"
 #include "routegraph/io/formats.hpp"
 #include "routegraph/localization/trace.hpp"
@@ -18,7 +23,7 @@ namespace {
 struct LocalizeOptions {
   std::string graph, drive, output, svg;
   std::size_t every = 1;
-  bool skip_bad_lines = false;
+  bool skip_bad_lines = false, stream = false;
   double confident = localization::LocalizerOptions{}.confident;
 };
 
@@ -30,9 +35,39 @@ std::string svg_of_trace(const model::Graph& graph, const localization::Trace& t
   return io::write_svg(graph, svg);
 }
 
+// To `per` parts of a unit (1000: millimetres for metres), so that JSON lines print short numbers.
+double rounded(double value, double per) { return std::round(value * per) / per; }
+
+int run_stream(const LocalizeOptions& options, const model::Topology& topology) {
+  localization::LocalizerOptions localizer_options;
+  localizer_options.confident = options.confident;
+  localization::RouteLocalizer localizer(topology, localizer_options);
+  drives::ReadOptions read;
+  read.skip_bad_lines = options.skip_bad_lines;
+  std::string last;
+  stream_drive(options.drive, read, [&](const drives::Sample& sample) {
+    localizer.add(sample);
+    const auto estimate = localizer.estimate();
+    if (!estimate) return;
+    Json json = estimate_json(topology, *estimate, localizer.alternatives(3), options.confident);
+    std::string content = json.dump();
+    if (content == last) return;  // no change
+    last = std::move(content);
+    Json line{{"t", sample.t}};
+    for (auto& [key, value] : json.items()) line[key] = value;
+    print_json_line(line);
+  });
+  return kExitOk;
+}
+
 int run_localize(const LocalizeOptions& options, const Context& context) {
+  if (options.stream && (!options.output.empty() || !options.svg.empty() || options.every != 1))
+    throw UsageError("--stream writes JSON lines to standard output: -o, --svg and --every do not apply");
+  if (!options.stream && options.output.empty()) throw UsageError("-o,--output is required (or use --stream)");
+  if (!options.stream && options.drive == "-") throw UsageError("DRIVE '-' (standard input) needs --stream");
   const model::Graph graph = load_graph(options.graph);
   const model::Topology topology(graph);
+  if (options.stream) return run_stream(options, topology);
   drives::ReadOptions read;
   read.skip_bad_lines = options.skip_bad_lines;
   const drives::Drive drive = drives::read_drive(options.drive, read);
@@ -69,13 +104,71 @@ int run_localize(const LocalizeOptions& options, const Context& context) {
 
 }  // namespace
 
+void stream_drive(const std::string& drive, const drives::ReadOptions& options,
+                  const std::function<void(const drives::Sample&)>& on_sample) {
+  const bool from_stdin = drive == "-";
+  drives::IncrementalReader reader(from_stdin ? "<stdin>" : drive, options);
+  std::optional<drives::LineSource> file;
+  if (!from_stdin) file.emplace(drive);
+  std::vector<drives::Sample> samples;
+  std::size_t total = 0;
+  const auto deliver = [&] {
+    for (const drives::Sample& sample : samples) on_sample(sample);
+    total += samples.size();
+    samples.clear();
+  };
+  std::string line;
+  while (from_stdin ? static_cast<bool>(std::getline(std::cin, line)) : file->next(line)) {
+    if (from_stdin && !line.empty() && line.back() == '\r') line.pop_back();
+    reader.add_line(line, samples);
+    deliver();
+  }
+  reader.finish(samples);
+  deliver();
+  if (total == 0) throw InputError(from_stdin ? "<stdin>" : drive, "holds no samples");
+}
+
+Json estimate_json(const model::Topology& topology, const localization::Estimate& estimate,
+                   const std::vector<localization::Estimate>& alternatives, double confident) {
+  const model::DirectedCorridor& c = topology.corridor(estimate.corridor);
+  const bool near_start = estimate.offset <= c.length - estimate.offset;
+  const double node_distance = near_start ? estimate.offset : std::max(0.0, c.length - estimate.offset);
+  Json json{{"corridor", c.id},
+            {"from", topology.node_id(c.from)},
+            {"to", topology.node_id(c.to)},
+            {"offset_m", rounded(estimate.offset, 1000)},
+            {"x", rounded(estimate.position.x(), 1000)},
+            {"y", rounded(estimate.position.y(), 1000)},
+            {"confidence", rounded(estimate.confidence, 10000)},
+            {"localized", estimate.confidence >= confident},
+            {"node", topology.node_id(near_start ? c.from : c.to)},
+            {"node_distance_m", rounded(node_distance, 1000)},
+            {"at_node", node_distance <= 2.0}};
+  Json others = Json::array();
+  for (const localization::Estimate& e : alternatives)
+    others.push_back(Json{{"corridor", topology.corridor(e.corridor).id},
+                          {"offset_m", rounded(e.offset, 1000)},
+                          {"x", rounded(e.position.x(), 1000)},
+                          {"y", rounded(e.position.y(), 1000)},
+                          {"confidence", rounded(e.confidence, 10000)}});
+  json["alternatives"] = std::move(others);
+  return json;
+}
+
+void print_json_line(const Json& json) {
+  std::cout << json.dump() << '\n';
+  std::cout.flush();
+}
+
 Registration register_localize(CLI::App& app, const Context& context) {
   return register_command<LocalizeOptions>(
       app, context, "localize", "Localize a recorded drive on a graph from a uniform belief; write a trace",
       [](CLI::App& sub, LocalizeOptions& o) {
         add_graph_argument(sub, o.graph);
-        sub.add_option("DRIVE", o.drive, "CARMEN log (.log, .clf, optionally gzip) or CSV drive")->required();
-        sub.add_option("-o,--output", o.output, "trace CSV to write")->required();
+        sub.add_option("DRIVE", o.drive, "CARMEN log (.log, .clf, optionally gzip) or CSV drive; - = stdin (--stream)")
+            ->required();
+        sub.add_option("-o,--output", o.output, "trace CSV to write (required without --stream)");
+        sub.add_flag("--stream", o.stream, "read drive lines as they arrive; one JSON line per estimate change");
         sub.add_option("--every", o.every, "write every N-th sample (default 1)")->check(CLI::PositiveNumber);
         sub.add_option("--svg", o.svg, "also draw the localized estimate over the graph (SVG)");
         sub.add_flag("--skip-bad-lines", o.skip_bad_lines, "skip malformed drive lines (counted) instead of failing");

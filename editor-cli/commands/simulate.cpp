@@ -1,4 +1,5 @@
-// routegraph simulate GRAPH (--route N1,N2,... | --random-walk METRES) [--seed S] -o DRIVE --truth TRUTH.csv
+// routegraph simulate GRAPH (--route N1,N2,... [--detour NODE] | --random-walk METRES) [--seed S] -o DRIVE
+//                     --truth TRUTH.csv
 // A simulated robot drive on a graph: odometry with error, side ranges, and the ground truth.
 #include <cstdio>
 #include <filesystem>
@@ -6,13 +7,14 @@
 
 #include "commands/commands.hpp"
 #include "routegraph/io/formats.hpp"
+#include "routegraph/simulation/detour.hpp"
 #include "routegraph/simulation/simulate.hpp"
 
 namespace routegraph::cli {
 namespace {
 
 struct SimulateOptions {
-  std::string graph, output, truth;
+  std::string graph, output, truth, detour;
   std::vector<std::string> route;
   double random_walk_m = 0.0;
   std::uint64_t seed = 1;
@@ -41,8 +43,11 @@ int run_simulate(const SimulateOptions& options, const Context& context) {
     throw UsageError("give exactly one of --route N1,N2,... and --random-walk METRES");
   const model::Graph graph = load_graph(options.graph);
   const model::Topology topology(graph);
-  const auto legs = options.route.empty() ? simulation::random_walk(topology, options.random_walk_m, options.seed)
-                                          : simulation::route_through(topology, options.route);
+  if (!options.detour.empty() && options.route.empty()) throw UsageError("--detour needs --route N1,N2,...");
+  const auto legs = !options.detour.empty()
+                        ? simulation::detour_route(graph, topology, options.route, options.detour).legs
+                    : options.route.empty() ? simulation::random_walk(topology, options.random_walk_m, options.seed)
+                                            : simulation::route_through(topology, options.route);
   simulation::RobotOptions robot = options.robot;
   robot.sample_period_s = options.period_ms / 1000.0;
   const auto error = options.exact ? simulation::OdometryError::exact() : simulation::OdometryError{};
@@ -69,6 +74,8 @@ Registration register_simulate(CLI::App& app, const Context& context) {
       [](CLI::App& sub, SimulateOptions& o) {
         add_graph_argument(sub, o.graph);
         sub.add_option("--route", o.route, "node ids to drive through, comma separated")->delimiter(',');
+        sub.add_option("--detour", o.detour,
+                       "take a wrong turn at this node of the --route, then the shortest way to its last node");
         sub.add_option("--random-walk", o.random_walk_m, "drive a random walk of about METRES")
             ->check(CLI::PositiveNumber);
         sub.add_option("--seed", o.seed, "random seed: same seed, same bytes (default 1)");

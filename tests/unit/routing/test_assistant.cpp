@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "routegraph/error.hpp"
 #include "routegraph/io/formats.hpp"
@@ -12,10 +13,13 @@
 namespace routegraph::routing {
 namespace {
 
-const std::vector<std::string> kCampusRoute = {
-    "gw2-hall", "gw2-ne",  "gw2-se",  "gw2-sw",  "gw2-hall", "blvd-w",   "path-w1",  "path-w2", "path-w3",
-    "mensa-n",  "mensa-e", "mensa-s", "path-s1", "path-s2",  "path-s3",  "mzh-se",   "mzh-hall", "mzh-fore",
-    "blvd-mzh", "blvd-e",  "sfg-fore", "sfg-hall", "sfg-s"};
+// The shortest way from the end of the GW1 wing to the end of the SFG wing (so that a robot on
+// it follows the assistant's route once the localizer is confident), with 6 corners in the GW1
+// wing to localize on before the boulevard.
+const std::vector<std::string> kCampusRoute = {"gw1-end",  "gw1-e",    "gw1-bend", "gw1-n",    "gw1-hall",
+                                               "gw1-porch", "blvd-gw1", "blvd-mzh", "blvd-e",   "sfg-fore",
+                                               "sfg-hall", "sfg-s",    "sfg-se",   "sfg-end"};
+const char* kGoal = "sfg-end";
 
 struct AssistRun {
   std::vector<AssistEvent> events;
@@ -27,7 +31,7 @@ struct AssistRun {
 AssistRun assist(const model::Graph& graph, const model::Topology& t, const simulation::Detour& detour, std::uint64_t seed) {
   const auto sim = simulation::simulate(t, detour.legs, {}, {}, seed);
   const Planner planner(graph, t);
-  RouteAssistant assistant(planner, *t.find_node("sfg-s"));
+  RouteAssistant assistant(planner, *t.find_node(kGoal));
   localization::RouteLocalizer localizer(t);
   AssistRun run;
   double odometer = 0, truth = 0;
@@ -43,7 +47,9 @@ AssistRun assist(const model::Graph& graph, const model::Topology& t, const simu
     localizer.add(s);
     std::optional<Position> position;
     if (const auto e = localizer.estimate(); e && e->offset_known) position = Position{e->corridor, e->offset, e->confidence};
-    for (auto& event : assistant.update(s.t, truth, position)) run.events.push_back(std::move(event));
+    for (auto& event : assistant.update(s.t, truth, position)) {
+      run.events.push_back(std::move(event));
+    }
   }
   run.summary = assistant.summary();
   return run;
@@ -80,8 +86,8 @@ TEST(Detour, RejectsNodesOffTheRouteAndItsEnds) {
   const auto graph = io::read_graph(std::string(ROUTEGRAPH_SOURCE_DIR) + "/graphs/campus.rgx");
   const model::Topology t(graph);
   EXPECT_THROW(simulation::detour_route(graph, t, kCampusRoute, "tram"), ContractError);
-  EXPECT_THROW(simulation::detour_route(graph, t, kCampusRoute, "gw2-hall"), ContractError);
-  EXPECT_THROW(simulation::detour_route(graph, t, kCampusRoute, "sfg-s"), ContractError);
+  EXPECT_THROW(simulation::detour_route(graph, t, kCampusRoute, "gw1-end"), ContractError);
+  EXPECT_THROW(simulation::detour_route(graph, t, kCampusRoute, "sfg-end"), ContractError);
 }
 
 }  // namespace
