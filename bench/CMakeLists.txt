@@ -5,7 +5,7 @@ foreach(source ${benches})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE routegraph::io routegraph::validation routegraph::geo
-                        routegraph::localization routegraph::simulation routegraph::drives
+                        routegraph::localization routegraph::routing routegraph::simulation routegraph::drives
                         routegraph::model benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE ROUTEGRAPH_SHARED_DATA="${ROUTEGRAPH_SHARED_DATA}"
                              ROUTEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -73,6 +73,20 @@ Planner::Planner(const model::Graph& graph, const model::Topology& topology, Rou
     if (!std::isfinite(p.x()) || !std::isfinite(p.y())) heuristic_scale_ = 0.0;
   }
   if (!(heuristic_scale_ > 0.0) || !options_.use_heuristic) heuristic_scale_ = 0.0;  // Dijkstra
+  length_.resize(directed);
+  end_.resize(directed);
+  to_node_.resize(directed);
+  next_offsets_.assign(directed + 1, 0);
+  for (DirectedIndex d = 0; d < directed; ++d) {
+    length_[d] = topology.corridor(d).length;
+    to_node_[d] = topology.corridor(d).to;
+    end_[d] = topology.node_position(to_node_[d]);
+    for (model::JunctionIndex j : topology.junctions_out_of(d)) {
+      const model::Junction& junction = topology.junction(j);
+      if (usable_[junction.out]) next_.push_back({junction.out, turn_cost(d, junction.out, junction.angle_deg)});
+    }
+    next_offsets_[d + 1] = static_cast<std::uint32_t>(next_.size());
+  }
   cost_.assign(directed, kInfinity);
   parent_.assign(directed, kNone);
   stamp_.assign(directed, 0);
@@ -149,8 +163,7 @@ std::optional<Route> Planner::plan(const Place& from, const Place& to) const {
   using Item = std::pair<double, DirectedIndex>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
   const auto heuristic = [&](DirectedIndex d) {
-    return heuristic_scale_ == 0.0 ? 0.0
-                                   : heuristic_scale_ * (topology_.node_position(topology_.corridor(d).to) - goal).norm();
+    return heuristic_scale_ == 0.0 ? 0.0 : heuristic_scale_ * (end_[d] - goal).norm();
   };
   const auto push = [&](DirectedIndex d, double cost, DirectedIndex parent) {
     touch(d);
@@ -166,7 +179,7 @@ std::optional<Route> Planner::plan(const Place& from, const Place& to) const {
   if (from.is_node()) {
     for (DirectedIndex o : topology_.corridors_out_of(from.node)) {
       if (!usable(o)) continue;
-      push(o, topology_.corridor(o).length, kNone);
+      push(o, length_[o], kNone);
       for (const Entry& e : entries)
         if (e.corridor == o) consider_direct(Step{o, 0.0, e.offset, e.along, 0.0}, e.along);
     }
@@ -198,7 +211,7 @@ std::optional<Route> Planner::plan(const Place& from, const Place& to) const {
     closed_[d] = 1;
     ++route.settled;
     const double here = cost_[d];
-    if (to.is_node() && topology_.corridor(d).to == to.node) {
+    if (to.is_node() && to_node_[d] == to.node) {
       if (here < best) {
         best = here;
         best_last = d;
@@ -207,11 +220,9 @@ std::optional<Route> Planner::plan(const Place& from, const Place& to) const {
       }
       continue;
     }
-    for (model::JunctionIndex j : topology_.junctions_out_of(d)) {
-      const model::Junction& junction = topology_.junction(j);
-      const DirectedIndex o = junction.out;
-      if (!usable(o)) continue;
-      const double base = here + turn_cost(d, o, junction.angle_deg);
+    for (std::uint32_t k = next_offsets_[d]; k < next_offsets_[d + 1]; ++k) {
+      const DirectedIndex o = next_[k].corridor;
+      const double base = here + next_[k].turn;
       for (const Entry& e : entries)
         if (e.corridor == o && base + e.along < best) {
           best = base + e.along;
@@ -219,7 +230,7 @@ std::optional<Route> Planner::plan(const Place& from, const Place& to) const {
           best_entry = e;
           direct.reset();
         }
-      push(o, base + topology_.corridor(o).length, d);
+      push(o, base + length_[o], d);
     }
   }
   if (best == kInfinity) return std::nullopt;

@@ -25,7 +25,6 @@ struct AssistRun {
   std::vector<AssistEvent> events;
   AssistSummary summary;
   double wrong_entered_m = -1;  // truth metres driven when the robot entered the wrong corridor
-  std::vector<double> truth_m;  // truth metres driven per sample
 };
 
 AssistRun assist(const model::Graph& graph, const model::Topology& t, const simulation::Detour& detour, std::uint64_t seed) {
@@ -34,15 +33,13 @@ AssistRun assist(const model::Graph& graph, const model::Topology& t, const simu
   RouteAssistant assistant(planner, *t.find_node(kGoal));
   localization::RouteLocalizer localizer(t);
   AssistRun run;
-  double odometer = 0, truth = 0;
+  double truth = 0;
   bool on_wrong = false;
   for (std::size_t i = 0; i < sim.drive.samples.size(); ++i) {
     const auto& s = sim.drive.samples[i];
     if (i > 0) {
-      odometer += std::hypot(s.x - sim.drive.samples[i - 1].x, s.y - sim.drive.samples[i - 1].y);
       truth += std::hypot(sim.truth[i].x - sim.truth[i - 1].x, sim.truth[i].y - sim.truth[i - 1].y);
     }
-    run.truth_m.push_back(truth);
     if (!on_wrong && sim.truth[i].corridor == detour.wrong) on_wrong = true, run.wrong_entered_m = truth;
     localizer.add(s);
     std::optional<Position> position;

@@ -109,7 +109,17 @@ class Planner {
   RouteOptions options_;
   model::CorridorIndex index_;
   std::vector<std::uint8_t> usable_, vertical_;
-  std::vector<double> metric_, polyline_length_;
+  std::vector<double> metric_, polyline_length_, length_;
+  // Compact search graph (CSR per directed corridor): the usable ways on, each with its cost
+  // (turn penalty + the next corridor's length) and the position the next corridor ends at.
+  struct Next {
+    model::DirectedIndex corridor;
+    double turn;  // turn cost into it, metres
+  };
+  std::vector<std::uint32_t> next_offsets_;
+  std::vector<Next> next_;
+  std::vector<model::Vec2> end_;
+  std::vector<model::NodeIndex> to_node_;
   std::vector<std::string> levels_;
   double heuristic_scale_ = 0.0;
   // Scratch per directed corridor; valid where stamp_ == generation_.
