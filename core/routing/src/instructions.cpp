@@ -67,6 +67,14 @@ std::vector<Instruction> instructions(const Planner& planner, const Route& route
       last = at;
       continue;
     }
+    if (planner.vertical(in)) {  // out of a lift: its turn angle means nothing
+      if (!is_decision_point(topology, in)) continue;
+      flush();
+      const std::string what = "go into " + into;
+      out.push_back(Instruction{Action::turn, node, i, at - last, at, 0.0, 0, what, "after " + metres(at - last) + ", " + what});
+      last = at;
+      continue;
+    }
     const double angle = steps[i].turn_deg;
     const bool u_turn = std::abs(angle) >= 170.0;
     if (!u_turn && !is_decision_point(topology, in)) continue;  // a corner without a choice

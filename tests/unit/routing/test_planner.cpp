@@ -227,11 +227,46 @@ TEST(Instructions, DecisionPointsOnlyWithTurnsAndStraights) {
   for (const auto& s : steps) {
     EXPECT_GE(s.at_m, at);
     at = s.at_m;
-    if (s.action == Action::turn) EXPECT_GE(std::abs(s.angle_deg), 30.0);
+    if (s.action == Action::turn) EXPECT_GE(std::abs(s.angle_deg), 30.0);  // no lifts on this floor
     if (s.action == Action::turn || s.action == Action::straight)
       EXPECT_TRUE(is_decision_point(t, route->steps[s.step - 1].corridor));
   }
   EXPECT_NEAR(steps.back().at_m, route->length_m, 1e-9);
+}
+
+TEST(Instructions, VerticalLinkBetweenLevels) {
+  // Two floors joined by a lift: nodes carry levels (the model's Node::level), the lift corridor
+  // joins different levels.
+  model::Graph g;
+  const auto node = [&](std::string id, double x, double y, std::string level) {
+    g.nodes.push_back({std::move(id), std::nullopt, model::Vec2(x, y), std::move(level)});
+  };
+  node("a", 0, 0, "0");
+  node("lift0", 10, 0, "0");
+  node("side", 10, 10, "0");
+  node("lift2", 10, 0.5, "2");
+  node("b", 10, -20, "2");
+  node("c", 20, 0.5, "2");
+  g.corridors = {{"a-lift0", "a", "lift0"}, {"lift0-side", "lift0", "side"}, {"L1", "lift0", "lift2"},
+                 {"lift2-b", "lift2", "b"}, {"lift2-c", "lift2", "c"}};
+  g.corridors[2].measured_length = 4.0;
+  const model::Topology t(g);
+  RouteOptions options;
+  options.turn_penalty_m_per_deg = 1.0;
+  const Planner planner(g, t, options);
+  EXPECT_TRUE(planner.vertical(*t.find_corridor("L1")));
+  EXPECT_FALSE(planner.vertical(*t.find_corridor("a-lift0")));
+  const auto route = planner.plan(Place::at_node(*t.find_node("a")), Place::at_node(*t.find_node("b")));
+  ASSERT_TRUE(route);
+  EXPECT_EQ(corridor_ids(t, *route), (std::vector<std::string>{"a-lift0", "L1", "lift2-b"}));
+  EXPECT_NEAR(route->cost, route->length_m, 1e-9);  // no turn penalty into or out of the lift
+  EXPECT_NEAR(route->length_m, 10 + 4 + 20.5, 1e-9);
+  const auto steps = instructions(planner, *route);
+  ASSERT_EQ(steps.size(), 4u);
+  EXPECT_EQ(steps[1].action, Action::vertical);
+  EXPECT_EQ(steps[1].text, "after 10 m, take corridor L1 to level 2");
+  EXPECT_EQ(steps[2].what, "go into corridor lift2-b");  // out of the lift: no angle
+  EXPECT_EQ(steps[3].what, "arrive at node b");
 }
 
 }  // namespace
