@@ -31,5 +31,7 @@ Registration register_check(CLI::App& app, const Context& context);
 Registration register_degrade(CLI::App& app, const Context& context);
 Registration register_integrate(CLI::App& app, const Context& context);
 Registration register_check_integration(CLI::App& app, const Context& context);
+Registration register_route(CLI::App& app, const Context& context);  // route assistant: route, assist
+Registration register_assist(CLI::App& app, const Context& context);
 
 }  // namespace routegraph::cli

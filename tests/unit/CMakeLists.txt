@@ -23,3 +23,4 @@ rg_module_tests(evaluation routegraph::evaluation routegraph::simulation routegr
 foreach(module polylines osm geojson svg indoorgml occupancy walls trajectory registry)
   rg_module_tests(importers_${module} routegraph::importers_${module} routegraph::io routegraph::validation)
 endforeach()
+rg_module_tests(routing routegraph::routing routegraph::io routegraph::simulation routegraph::localization)

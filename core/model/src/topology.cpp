@@ -10,6 +10,7 @@
 
 #include "routegraph/error.hpp"
 #include "routegraph/model/planar.hpp"
+#include "routegraph/model/corridor_index.hpp"
 
 namespace routegraph::model {
 namespace {
@@ -217,22 +218,7 @@ std::string Topology::junction_label(JunctionIndex j) const {
 }
 
 std::optional<CorridorPoint> Topology::nearest_corridor(const Vec2& p) const {
-  std::optional<CorridorPoint> best;
-  for (DirectedIndex c = 0; c < corridors_.size(); ++c) {
-    const DirectedCorridor& corridor = corridors_[c];
-    if (!corridor.forward && corridor.reverse != kNone) continue;  // same line as its forward twin
-    double along = 0.0;
-    for (std::size_t k = 1; k < corridor.polyline.size(); ++k) {
-      const Vec2& a = corridor.polyline[k - 1];
-      const Vec2& b = corridor.polyline[k];
-      const double t = project_param(p, a, b);
-      const Vec2 q = a + t * (b - a);
-      const double distance = (q - p).norm();
-      if (!best || distance < best->distance) best = CorridorPoint{c, along + t * (b - a).norm(), distance, q};
-      along += (b - a).norm();
-    }
-  }
-  return best;
+  return CorridorIndex(*this).nearest(p);  // one home for nearest-corridor queries
 }
 
 Vec2 Topology::point_at(DirectedIndex c, double offset) const {
