@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
       register_import(app, context),
       register_localize(app, context),   register_simulate(app, context), register_check(app, context),
       register_degrade(app, context),
+      register_edit(app, context),
   };
   // After the commands, so that they do not inherit it.
   app.footer("Exit codes: 0 ok, 1 issues found or the run failed, 2 usage error.\n"

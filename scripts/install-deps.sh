@@ -6,6 +6,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libgeographiclib-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
+  libcpp-httplib-dev chromium chromium-driver python3-selenium  # routegraph edit and its browser test
 )
 sudo_cmd=()
 [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)

@@ -27,14 +27,7 @@ int run_add_corridor(const AddCorridorOptions& options, const Context& context) 
   corridor.measured_length = options.length;
   corridor.oneway = options.oneway;
   corridor.name = options.name;
-  const model::Node* from = graph.find_node(options.from);
-  const model::Node* to = graph.find_node(options.to);
-  if (!inner.empty() && from && to) {  // missing nodes: add_corridor refuses below, naming them
-    corridor.geometry.push_back(from->position);
-    corridor.geometry.insert(corridor.geometry.end(), inner.begin(), inner.end());
-    corridor.geometry.push_back(to->position);
-  }
-  const std::string id = model::add_corridor(graph, std::move(corridor));
+  const std::string id = model::add_corridor(graph, std::move(corridor), inner);
   return save_edited(graph, options.target, context, "added corridor " + id);
 }
 

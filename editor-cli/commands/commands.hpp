@@ -2,12 +2,15 @@
 // Every subcommand of `routegraph`, one file each in this directory. main() registers them in
 // the order listed here (which is also the order of `routegraph --help`).
 #include "common.hpp"
+#include "routegraph/validation/validate.hpp"
 
 namespace routegraph::cli {
 
 // reading and checking
 Registration register_info(CLI::App& app, const Context& context);
 Registration register_validate(CLI::App& app, const Context& context);
+/// The `validate --json` document of a report on `graph` (also `routegraph edit`'s GET /api/validation).
+Json validation_json(const model::Graph& graph, const validation::Report& report);
 Registration register_junctions(CLI::App& app, const Context& context);
 Registration register_localizability(CLI::App& app, const Context& context);
 // formats
@@ -29,5 +32,6 @@ Registration register_localize(CLI::App& app, const Context& context);
 Registration register_simulate(CLI::App& app, const Context& context);
 Registration register_check(CLI::App& app, const Context& context);
 Registration register_degrade(CLI::App& app, const Context& context);
+Registration register_edit(CLI::App& app, const Context& context);
 
 }  // namespace routegraph::cli

@@ -68,6 +68,18 @@ std::string ambiguity_line(const validation::AmbiguityResult& result) {
   return line;
 }
 
+// The ambiguity summary is extra information: reuse the checks' analysis; compute it only if
+// --checks left the ambiguity checks out. If it fails on a defective graph, the issues still
+// are the answer.
+std::optional<validation::AmbiguityResult> ambiguity_of(const model::Graph& graph, const validation::Report& report) {
+  if (report.ambiguity) return report.ambiguity;
+  try {
+    return validation::analyse_ambiguity(model::Topology(graph), validation::Options{}.ambiguity);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 int run_validate(const ValidateOptions& options, const Context& context) {
   const validation::Registry registry = validation::builtin_registry();
   if (options.list) return list_checks(registry, options.json);
@@ -79,28 +91,10 @@ int run_validate(const ValidateOptions& options, const Context& context) {
   }
 
   const model::Graph graph = load_graph(options.graph);
-  const validation::Options validation_options;
-  const validation::Report report = validation::validate(graph, registry, options.checks, validation_options);
-  // The ambiguity summary is extra information: reuse the checks' analysis; compute it only if
-  // --checks left the ambiguity checks out. If it fails on a defective graph, the issues above
-  // still are the answer.
-  std::optional<validation::AmbiguityResult> ambiguity = report.ambiguity;
-  if (!ambiguity) {
-    try {
-      ambiguity = validation::analyse_ambiguity(model::Topology(graph), validation_options.ambiguity);
-    } catch (const std::exception&) {
-    }
-  }
+  const validation::Report report = validation::validate(graph, registry, options.checks, validation::Options{});
 
   if (options.json) {
-    Json issues = Json::array();
-    for (const auto& issue : report.issues) issues.push_back(issue_json(issue));
-    print_json(Json{{"issues", issues},
-                    {"errors", report.errors},
-                    {"warnings", report.warnings},
-                    {"infos", report.infos},
-                    {"checks_run", report.checks_run},
-                    {"ambiguity", ambiguity ? ambiguity_json(*ambiguity, validation_options.ambiguity) : Json()}});
+    print_json(validation_json(graph, report));
   } else {
     std::map<std::string, std::size_t> left_out;
     if (options.max_per_check == 0) print_issues(std::cout, report.issues);
@@ -111,13 +105,25 @@ int run_validate(const ValidateOptions& options, const Context& context) {
       std::cout << counted(report.errors, "error") << ", " << counted(report.warnings, "warning") << ", "
                 << counted(report.infos, "info") << " (" << counted(report.checks_run.size(), "check")
                 << " run)\n";
-      if (ambiguity) std::cout << ambiguity_line(*ambiguity) << '\n';
+      if (const auto ambiguity = ambiguity_of(graph, report)) std::cout << ambiguity_line(*ambiguity) << '\n';
     }
   }
   return report.has_errors() ? kExitFailure : kExitOk;
 }
 
 }  // namespace
+
+Json validation_json(const model::Graph& graph, const validation::Report& report) {
+  Json issues = Json::array();
+  for (const auto& issue : report.issues) issues.push_back(issue_json(issue));
+  const auto ambiguity = ambiguity_of(graph, report);
+  return Json{{"issues", issues},
+              {"errors", report.errors},
+              {"warnings", report.warnings},
+              {"infos", report.infos},
+              {"checks_run", report.checks_run},
+              {"ambiguity", ambiguity ? ambiguity_json(*ambiguity, validation::Options{}.ambiguity) : Json()}};
+}
 
 Registration register_validate(CLI::App& app, const Context& context) {
   return register_command<ValidateOptions>(

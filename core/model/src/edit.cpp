@@ -1,6 +1,7 @@
 #include "routegraph/model/edit.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 #include "routegraph/error.hpp"
@@ -84,7 +85,93 @@ PolylineCut cut_polyline(const std::vector<Vec2>& polyline, double distance) {
   return cut;
 }
 
+// --- set: property values as text ---------------------------------------------------------
+
+double finite_number(const std::string& text, const std::string& what) {
+  double value = 0.0;
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  if (begin != end && *begin == '+') ++begin;
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec != std::errc() || ptr != end || text.empty() || !std::isfinite(value))
+    throw ValueError(what + ": '" + text + "' is not a finite number");
+  return value;
+}
+
+std::optional<std::string> text_or_none(const std::string& value) {
+  return value.empty() ? std::nullopt : std::optional<std::string>(value);
+}
+
+std::optional<double> metres_or_none(const std::string& value, const std::string& what) {
+  if (value.empty()) return std::nullopt;
+  const double metres = finite_number(value, what);
+  if (!(metres > 0.0)) throw ValueError(what + ": '" + value + "' is not a positive number of metres");
+  return metres;
+}
+
+bool flag(const std::string& text, const std::string& what) {
+  if (text == "true" || text == "yes" || text == "1" || text == "on") return true;
+  if (text == "false" || text == "no" || text == "0" || text == "off") return false;
+  throw ValueError(what + ": '" + text + "' is not true or false");
+}
+
+// "LAT,LON[,ALT]" in degrees and metres; "" removes the origin.
+std::optional<GeoOrigin> origin_or_none(const std::string& value) {
+  if (value.empty()) return std::nullopt;
+  std::vector<std::string> fields;
+  std::size_t start = 0;
+  for (std::size_t comma; (comma = value.find(',', start)) != std::string::npos; start = comma + 1)
+    fields.push_back(value.substr(start, comma - start));
+  fields.push_back(value.substr(start));
+  if (fields.size() < 2 || fields.size() > 3) throw ValueError("origin: '" + value + "' is not LAT,LON[,ALT]");
+  GeoOrigin origin{finite_number(fields[0], "origin latitude"), finite_number(fields[1], "origin longitude"),
+                   fields.size() == 3 ? finite_number(fields[2], "origin") : 0.0};
+  if (std::abs(origin.lat) > 90.0 || std::abs(origin.lon) > 180.0)
+    throw ValueError("origin: latitude must be in [-90, 90] and longitude in [-180, 180], not '" + value + "'");
+  return origin;
+}
+
 }  // namespace
+
+std::string set_graph_property(Graph& graph, const std::string& property, const std::string& value) {
+  if (property == "name") {
+    graph.name = value;
+  } else if (property == "origin") {
+    graph.origin = origin_or_none(value);
+    graph.georeferenced = graph.origin.has_value();
+  } else {
+    throw ValueError("set: unknown graph property '" + property +
+                     "' (graph: name, origin; element: set GRAPH ID PROPERTY VALUE)");
+  }
+  return "set graph " + property;
+}
+
+std::string set_element_property(Graph& graph, const std::string& id, const std::string& property,
+                                 const std::string& value) {
+  const bool node_property = property == "name" || property == "level";
+  const bool corridor_property = property == "name" || property == "width" || property == "length" ||
+                                 property == "oneway";
+  if (!node_property && !corridor_property)
+    throw ValueError("set: unknown property '" + property + "' (node: name, level; corridor: name, width, "
+                     "length, oneway)");
+  Node* node = node_property ? graph.find_node(id) : nullptr;
+  Corridor* corridor = node ? nullptr : graph.find_corridor(id);
+  if (node) {
+    (property == "name" ? node->name : node->level) = text_or_none(value);
+    return "set " + property + " of node " + id;
+  }
+  if (!corridor || !corridor_property) {
+    const bool other_kind = graph.find_node(id) || graph.find_corridor(id);
+    throw ContractError(other_kind ? quoted(id) + " has no property '" + property + "'"
+                                   : "no node or corridor " + quoted(id));
+  }
+  // Parse before changing anything, so that a bad value leaves the corridor as it was.
+  if (property == "name") corridor->name = text_or_none(value);
+  else if (property == "width") corridor->width = metres_or_none(value, "width");
+  else if (property == "length") corridor->measured_length = metres_or_none(value, "length");
+  else corridor->oneway = flag(value, "oneway");
+  return "set " + property + " of corridor " + id;
+}
 
 void add_node(Graph& graph, Node node) {
   require_free_node_id(graph, node.id);
@@ -102,6 +189,17 @@ std::string add_corridor(Graph& graph, Corridor corridor) {
     require_free_corridor_id(graph, corridor.id);
   graph.corridors.push_back(std::move(corridor));
   return graph.corridors.back().id;
+}
+
+std::string add_corridor(Graph& graph, Corridor corridor, const std::vector<Vec2>& via) {
+  const Node* from = graph.find_node(corridor.from);
+  const Node* to = graph.find_node(corridor.to);
+  if (!via.empty() && from && to) {  // missing nodes: add_corridor refuses, naming them
+    corridor.geometry.assign(1, from->position);
+    corridor.geometry.insert(corridor.geometry.end(), via.begin(), via.end());
+    corridor.geometry.push_back(to->position);
+  }
+  return add_corridor(graph, std::move(corridor));
 }
 
 std::size_t remove_element(Graph& graph, const std::string& id) {

@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "routegraph/error.hpp"
+
 #include "routegraph/model/graph.hpp"
 
 namespace routegraph::model {
@@ -17,6 +19,9 @@ void add_node(Graph& graph, Node node);
 /// numeric suffix).
 /// Returns the id used.
 std::string add_corridor(Graph& graph, Corridor corridor);
+/// The same, running through the inner vertices `via` (metres, in order): the geometry becomes
+/// from, via..., to. An empty `via` keeps the corridor's own geometry.
+std::string add_corridor(Graph& graph, Corridor corridor, const std::vector<Vec2>& via);
 
 /// Removes a node (and every corridor touching it) or a corridor, by id. Node ids are looked up
 /// first. Returns the number of corridors removed. Throws if nothing has this id.
@@ -40,5 +45,26 @@ std::string split_corridor(Graph& graph, const std::string& corridor_id, double 
 /// the kept one; corridors that would become self-loops are dropped. Returns how many were
 /// dropped.
 std::size_t merge_nodes(Graph& graph, const std::string& keep_id, const std::string& remove_id);
+
+/// A property name or value that `set` cannot use (unknown property, malformed number or
+/// flag): the caller's wording was wrong, not the graph (the CLI reports it as a usage error).
+class ValueError : public ContractError {
+ public:
+  using ContractError::ContractError;
+};
+
+/// `routegraph set GRAPH ID PROPERTY VALUE`: sets a node's or a corridor's property from its
+/// text. Node: name, level (text). Corridor: name (text), width, length (measured; metres > 0),
+/// oneway (true/false, yes/no, 1/0, on/off). An empty value clears name, level, width and
+/// length. Nodes are looked up first, but only for node properties. Throws ValueError for an
+/// unknown property or a malformed value, ContractError for a missing element or a property
+/// the element does not have. Returns a summary ("set width of corridor c1").
+std::string set_element_property(Graph& graph, const std::string& id, const std::string& property,
+                                 const std::string& value);
+
+/// `routegraph set GRAPH PROPERTY VALUE`: the graph's name, or its origin "LAT,LON[,ALT]"
+/// (degrees WGS84, metres; "" removes it and the geo-reference). Throws ValueError for an
+/// unknown property or a malformed value. Returns a summary ("set graph origin").
+std::string set_graph_property(Graph& graph, const std::string& property, const std::string& value);
 
 }  // namespace routegraph::model

@@ -1,0 +1,28 @@
+#pragma once
+// The HTTP server of `routegraph edit` (cpp-httplib): the embedded page and the JSON API of
+// docs/editor.md over one EditSession, every request checked against the run's token.
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "web/layers.hpp"
+#include "web/session.hpp"
+
+namespace routegraph::cli::web {
+
+struct ServerOptions {
+  std::string listen = "127.0.0.1";  ///< address to bind (--listen)
+  int port = 0;                      ///< 0: any free port
+  Backdrop backdrop;                 ///< --map or --background
+  std::optional<Json> trace;         ///< --trace, read
+};
+
+/// Binds, prints the one line "serving http://HOST:PORT/?token=TOKEN" on stdout, calls
+/// `ready(url)` (opens a browser unless --no-browser) and serves until POST /api/quit, SIGINT
+/// or SIGTERM. Throws Error if the address cannot be bound.
+void serve(EditSession& session, const ServerOptions& options, const std::function<void(const std::string&)>& ready);
+
+/// A fresh random token: 32 hex digits from std::random_device.
+std::string random_token();
+
+}  // namespace routegraph::cli::web
