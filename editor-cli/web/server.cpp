@@ -38,7 +38,9 @@ std::string dump(const Json& json) { return json.dump(-1, ' ', false, Json::erro
 
 void reply(httplib::Response& response, int status, const Json& json) {
   response.status = status;
-  response.set_content(dump(json), "application/json");
+  // Not plain "application/json": cpp-httplib would then brotli-compress the answer, which costs
+  // seconds for a campus's graph and buys nothing on the loopback.
+  response.set_content(dump(json), "application/json; charset=utf-8");
 }
 
 bool same(const std::string& a, const std::string& b) {  // no early exit on the first difference
@@ -192,6 +194,8 @@ class Api {
     json["undo"] = session_.undo_depth();
     json["redo"] = session_.redo_depth();
     json["validation_ms"] = session_.validation_ms();
+    json["validation_cpu_ms"] = session_.validation_cpu_ms();
+    json["document_ms"] = session_.document_ms();
     json["recovery"] = session_.has_recovery() ? Json(session_.recovery_path().string()) : Json();
     json["trace"] = options_.trace.has_value();
     json["backdrop"] = options_.backdrop.description.at("kind");

@@ -1,6 +1,7 @@
 #include "web/session.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <system_error>
 
 #include "commands/commands.hpp"
@@ -73,10 +74,34 @@ bool EditSession::redo() {
   return true;
 }
 
+static double milliseconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// CPU time of this thread: what the validation costs whatever else the machine is doing.
+static double thread_cpu_ms() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return now.tv_sec * 1e3 + now.tv_nsec / 1e6;
+}
+
 void EditSession::revalidate() {
   const auto start = std::chrono::steady_clock::now();
-  validation_ = validation_json(graph_, validation::validate(graph_));
-  validation_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double cpu_start = thread_cpu_ms();
+  report_ = validation::validate(graph_);
+  validation_ms_ = milliseconds_since(start);
+  validation_cpu_ms_ = thread_cpu_ms() - cpu_start;
+  document_.reset();
+  document_ms_ = 0.0;
+}
+
+const Json& EditSession::validation() const {
+  if (!document_) {
+    const auto start = std::chrono::steady_clock::now();
+    document_ = validation_json(graph_, report_);
+    document_ms_ = milliseconds_since(start);
+  }
+  return *document_;
 }
 
 void EditSession::save() {

@@ -4,11 +4,13 @@
 // Not thread-safe: the server serialises requests to it (server.cpp).
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "common.hpp"
 #include "routegraph/model/graph.hpp"
+#include "routegraph/validation/validate.hpp"
 
 namespace routegraph::cli::web {
 
@@ -40,12 +42,15 @@ class EditSession {
   std::size_t undo_depth() const { return undo_.size(); }
   std::size_t redo_depth() const { return redo_.size(); }
 
-  /// The `validate --json` document of the current graph (computed once per change).
-  const Json& validation() const { return validation_; }
-  std::size_t errors() const { return validation_.at("errors").get<std::size_t>(); }
-  std::size_t warnings() const { return validation_.at("warnings").get<std::size_t>(); }
-  /// Milliseconds the last validation took (reported by GET /api/session).
+  /// The `validate --json` document of the current graph (made on the first call after a change).
+  const Json& validation() const;
+  std::size_t errors() const { return report_.errors; }
+  std::size_t warnings() const { return report_.warnings; }
+  /// Milliseconds the last validation (validation::validate) took, and the making of its JSON
+  /// document (0 until asked for); reported by GET /api/session.
   double validation_ms() const { return validation_ms_; }
+  double validation_cpu_ms() const { return validation_cpu_ms_; }  ///< its CPU time (this thread)
+  double document_ms() const { return document_ms_; }
 
   /// True while the graph differs from GRAPH as last read or saved.
   bool dirty() const { return dirty_; }
@@ -68,8 +73,10 @@ class EditSession {
   std::filesystem::path path_, recovery_path_;
   model::Graph graph_;
   std::vector<model::Graph> undo_, redo_;
-  Json validation_;
-  double validation_ms_ = 0.0;
+  validation::Report report_;
+  mutable std::optional<Json> document_;
+  double validation_ms_ = 0.0, validation_cpu_ms_ = 0.0;
+  mutable double document_ms_ = 0.0;
   bool dirty_ = false;
   bool recovery_offered_ = false;
 };

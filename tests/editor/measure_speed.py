@@ -29,18 +29,21 @@ with tempfile.TemporaryDirectory() as folder:
     with Editor(routegraph, copy) as e:
         nodes = e.get("/api/graph")[1]["nodes"]
         print(f"{len(nodes)} nodes, {len(e.get('/api/graph')[1]['corridors'])} corridors")
-        validation, round_trip, graph_get = [], [], []
+        validation, validation_cpu, round_trip, graph_get = [], [], [], []
         for i in range(edits):
             n = nodes[(i * 97) % len(nodes)]
             start = time.perf_counter()
             status, _ = e.post("/api/edit", {"op": "move-node", "id": n["id"], "x": n["x"] + 0.5, "y": n["y"]})
             round_trip.append((time.perf_counter() - start) * 1000)
             assert status == 200, status
-            validation.append(e.get("/api/session")[1]["validation_ms"])
+            session = e.get("/api/session")[1]
+            validation.append(session["validation_ms"])
+            validation_cpu.append(session["validation_cpu_ms"])
             start = time.perf_counter()
             e.get("/api/graph")
             graph_get.append((time.perf_counter() - start) * 1000)
         summary("validation after an edit (server)", validation)
+        summary("  its CPU time", validation_cpu)
         summary("POST /api/edit round trip", round_trip)
         summary("GET /api/graph", graph_get)
         chromium_path, driver_path = shutil.which("chromium"), shutil.which("chromedriver")

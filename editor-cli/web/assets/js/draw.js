@@ -105,9 +105,8 @@ function drawHeat(view, state) {
   const ctx = view.ctx;
   view.screenTransform();
   ctx.lineWidth = 4;
-  const byId = new Map(state.graph.corridors.map((c) => [c.id, c]));
   for (const h of state.heat.corridors) {
-    const c = byId.get(h.id);
+    const c = state.corridorById.get(h.id);
     if (!c) continue;
     let line = corridorLine(state, c);
     if (!h.forward) line = line.slice().reverse();
@@ -153,7 +152,7 @@ function drawSelection(view, state) {
       const [sx, sy] = view.toScreen(n.x, n.y);
       ctx.beginPath(); ctx.arc(sx, sy, 8, 0, 2 * Math.PI); ctx.stroke();
     } else {
-      const c = state.graph.corridors.find((k) => k.id === mark.id);
+      const c = state.corridorById.get(mark.id);
       if (c) strokePath(ctx, view, corridorLine(state, c));
     }
   }

@@ -4,7 +4,7 @@
 const editor = {
   view: new View(document.getElementById("canvas")),
   state: {
-    graph: { nodes: [], corridors: [] }, nodeById: new Map(), issueLevel: new Map(),
+    graph: { nodes: [], corridors: [] }, nodeById: new Map(), corridorById: new Map(), issueLevel: new Map(),
     selection: null, hover: null, rubberBand: null, backdrop: null,
     heat: null, showHeat: false, showLabels: false, trace: null, traceIndex: 0,
   },
@@ -31,6 +31,7 @@ const editor = {
       const state = this.state;
       state.graph = graph.body;
       state.nodeById = new Map(state.graph.nodes.map((n) => [n.id, n]));
+      state.corridorById = new Map(state.graph.corridors.map((c) => [c.id, c]));
       const rank = { error: 3, warning: 2, info: 1 };
       state.issueLevel = new Map();
       for (const issue of validation.body.issues) {
@@ -108,7 +109,7 @@ const editor = {
       const n = state.nodeById.get(element.id);
       return n ? [n.x - 5, n.y - 5, n.x + 5, n.y + 5] : null;
     }
-    const c = state.graph.corridors.find((k) => k.id === element.id);
+    const c = state.corridorById.get(element.id);
     return c ? boundsOf(corridorLine(state, c)) : null;
   },
   zoomTo(element) { this.view.fit(this.elementBox(element), 0.25); },

@@ -26,7 +26,7 @@ const panel = {
         this.field("level", "level", n.level) + this.field("x (m)", "x", n.x.toFixed(3), "number") +
         this.field("y (m)", "y", n.y.toFixed(3), "number");
     } else {
-      const c = state.graph.corridors.find((k) => k.id === selection.id);
+      const c = state.corridorById.get(selection.id);
       if (!c) { body.textContent = "Nothing selected."; return; }
       body.innerHTML = `<b>corridor</b> ${this.escape(c.from)} → ${this.escape(c.to)}` + this.field("id", "id", c.id) +
         this.field("name", "name", c.name) + this.field("width (m)", "width", c.width, "number") +
@@ -59,11 +59,11 @@ const panel = {
     const state = this.editor.state, id = issue.element;
     if (!id) return null;
     if (state.nodeById.has(id)) return { kind: "node", id };
-    if (state.graph.corridors.some((c) => c.id === id)) return { kind: "corridor", id };
+    if (state.corridorById.has(id)) return { kind: "corridor", id };
     const parts = id.split(">");
     if (parts.length === 3 && state.nodeById.has(parts[1])) return { kind: "node", id: parts[1] };
     const stripped = id.replace(/~$/, "");  // a directed corridor's reverse direction
-    if (state.graph.corridors.some((c) => c.id === stripped)) return { kind: "corridor", id: stripped };
+    if (state.corridorById.has(stripped)) return { kind: "corridor", id: stripped };
     return null;
   },
 
@@ -86,7 +86,7 @@ const panel = {
   showStatus(session) {
     const status = document.getElementById("status");
     status.innerHTML = `<span class="${session.errors ? "errors" : ""}">${session.errors} errors</span>, ` +
-      `${session.warnings} warnings · validation ${session.validation_ms.toFixed(1)} ms` +
+      `${session.warnings} warnings · validation ${session.validation_ms.toFixed(0)} ms` +
       (session.dirty ? ' · <span class="dirty">unsaved</span>' : " · saved");
     document.getElementById("undo").disabled = session.undo === 0;
     document.getElementById("redo").disabled = session.redo === 0;

@@ -157,7 +157,7 @@ const tools = {
       case "split":
         if (!hit || hit.kind !== "corridor") break;
         {
-          const c = state.graph.corridors.find((k) => k.id === hit.id);
+          const c = state.corridorById.get(hit.id);
           const line = corridorLine(state, c);
           let geometric = 0;
           for (let i = 1; i < line.length; ++i) geometric += Math.hypot(line[i][0] - line[i - 1][0], line[i][1] - line[i - 1][1]);
