@@ -8,6 +8,7 @@
 
 #include "routegraph/geo/local_frame.hpp"
 #include "routegraph/io/formats.hpp"
+#include "routegraph/model/edit.hpp"
 #include "routegraph/validation/validate.hpp"
 
 namespace routegraph::cli {
@@ -130,14 +131,11 @@ std::string counted(std::size_t count, const std::string& noun) {
 }
 
 double parse_number(const std::string& text, const std::string& what) {
-  double value = 0.0;
-  const char* begin = text.data();
-  const char* end = begin + text.size();
-  if (begin != end && *begin == '+') ++begin;
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec != std::errc() || ptr != end || text.empty() || !std::isfinite(value))
-    throw UsageError(what + ": '" + text + "' is not a finite number");
-  return value;
+  try {  // the model's reading, shared with `set` and the editor's API
+    return model::parse_finite(text, what);
+  } catch (const model::ValueError& e) {
+    throw UsageError(e.what());
+  }
 }
 
 double parse_positive(const std::string& text, const std::string& what) {
@@ -147,9 +145,11 @@ double parse_positive(const std::string& text, const std::string& what) {
 }
 
 bool parse_bool(const std::string& text, const std::string& what) {
-  if (text == "true" || text == "yes" || text == "1" || text == "on") return true;
-  if (text == "false" || text == "no" || text == "0" || text == "off") return false;
-  throw UsageError(what + ": '" + text + "' is not true or false");
+  try {
+    return model::parse_flag(text, what);
+  } catch (const model::ValueError& e) {
+    throw UsageError(e.what());
+  }
 }
 
 std::vector<std::string> split_commas(const std::string& text) {

@@ -21,6 +21,17 @@ std::filesystem::path recovery_path_for(const std::filesystem::path& graph) {
   return recovery;
 }
 
+double milliseconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// CPU time of this thread: what the validation costs whatever else the machine is doing.
+double thread_cpu_ms() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return now.tv_sec * 1e3 + now.tv_nsec / 1e6;
+}
+
 }  // namespace
 
 EditSession::EditSession(std::filesystem::path graph_path)
@@ -52,37 +63,19 @@ void EditSession::changed(model::Graph previous) {
   write_recovery();
 }
 
-bool EditSession::undo() {
-  if (undo_.empty()) return false;
-  redo_.push_back(std::move(graph_));
-  graph_ = std::move(undo_.back());
-  undo_.pop_back();
+bool EditSession::undo() { return step(undo_, redo_); }
+bool EditSession::redo() { return step(redo_, undo_); }
+
+// Moves the current graph onto `to` and takes the last of `from`.
+bool EditSession::step(std::vector<model::Graph>& from, std::vector<model::Graph>& to) {
+  if (from.empty()) return false;
+  to.push_back(std::move(graph_));
+  graph_ = std::move(from.back());
+  from.pop_back();
   dirty_ = true;
   revalidate();
   write_recovery();
   return true;
-}
-
-bool EditSession::redo() {
-  if (redo_.empty()) return false;
-  undo_.push_back(std::move(graph_));
-  graph_ = std::move(redo_.back());
-  redo_.pop_back();
-  dirty_ = true;
-  revalidate();
-  write_recovery();
-  return true;
-}
-
-static double milliseconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
-// CPU time of this thread: what the validation costs whatever else the machine is doing.
-static double thread_cpu_ms() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return now.tv_sec * 1e3 + now.tv_nsec / 1e6;
 }
 
 void EditSession::revalidate() {

@@ -67,6 +67,7 @@ class EditSession {
 
  private:
   void changed(model::Graph previous);
+  bool step(std::vector<model::Graph>& from, std::vector<model::Graph>& to);
   void revalidate();
   void write_recovery() const;
 

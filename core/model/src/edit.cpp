@@ -87,32 +87,15 @@ PolylineCut cut_polyline(const std::vector<Vec2>& polyline, double distance) {
 
 // --- set: property values as text ---------------------------------------------------------
 
-double finite_number(const std::string& text, const std::string& what) {
-  double value = 0.0;
-  const char* begin = text.data();
-  const char* end = begin + text.size();
-  if (begin != end && *begin == '+') ++begin;
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec != std::errc() || ptr != end || text.empty() || !std::isfinite(value))
-    throw ValueError(what + ": '" + text + "' is not a finite number");
-  return value;
-}
-
 std::optional<std::string> text_or_none(const std::string& value) {
   return value.empty() ? std::nullopt : std::optional<std::string>(value);
 }
 
 std::optional<double> metres_or_none(const std::string& value, const std::string& what) {
   if (value.empty()) return std::nullopt;
-  const double metres = finite_number(value, what);
+  const double metres = parse_finite(value, what);
   if (!(metres > 0.0)) throw ValueError(what + ": '" + value + "' is not a positive number of metres");
   return metres;
-}
-
-bool flag(const std::string& text, const std::string& what) {
-  if (text == "true" || text == "yes" || text == "1" || text == "on") return true;
-  if (text == "false" || text == "no" || text == "0" || text == "off") return false;
-  throw ValueError(what + ": '" + text + "' is not true or false");
 }
 
 // "LAT,LON[,ALT]" in degrees and metres; "" removes the origin.
@@ -124,14 +107,31 @@ std::optional<GeoOrigin> origin_or_none(const std::string& value) {
     fields.push_back(value.substr(start, comma - start));
   fields.push_back(value.substr(start));
   if (fields.size() < 2 || fields.size() > 3) throw ValueError("origin: '" + value + "' is not LAT,LON[,ALT]");
-  GeoOrigin origin{finite_number(fields[0], "origin latitude"), finite_number(fields[1], "origin longitude"),
-                   fields.size() == 3 ? finite_number(fields[2], "origin") : 0.0};
+  GeoOrigin origin{parse_finite(fields[0], "origin latitude"), parse_finite(fields[1], "origin longitude"),
+                   fields.size() == 3 ? parse_finite(fields[2], "origin") : 0.0};
   if (std::abs(origin.lat) > 90.0 || std::abs(origin.lon) > 180.0)
     throw ValueError("origin: latitude must be in [-90, 90] and longitude in [-180, 180], not '" + value + "'");
   return origin;
 }
 
 }  // namespace
+
+double parse_finite(const std::string& text, const std::string& what) {
+  double value = 0.0;
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  if (begin != end && *begin == '+') ++begin;
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec != std::errc() || ptr != end || text.empty() || !std::isfinite(value))
+    throw ValueError(what + ": '" + text + "' is not a finite number");
+  return value;
+}
+
+bool parse_flag(const std::string& text, const std::string& what) {
+  if (text == "true" || text == "yes" || text == "1" || text == "on") return true;
+  if (text == "false" || text == "no" || text == "0" || text == "off") return false;
+  throw ValueError(what + ": '" + text + "' is not true or false");
+}
 
 std::string set_graph_property(Graph& graph, const std::string& property, const std::string& value) {
   if (property == "name") {
@@ -169,7 +169,7 @@ std::string set_element_property(Graph& graph, const std::string& id, const std:
   if (property == "name") corridor->name = text_or_none(value);
   else if (property == "width") corridor->width = metres_or_none(value, "width");
   else if (property == "length") corridor->measured_length = metres_or_none(value, "length");
-  else corridor->oneway = flag(value, "oneway");
+  else corridor->oneway = parse_flag(value, "oneway");
   return "set " + property + " of corridor " + id;
 }
 

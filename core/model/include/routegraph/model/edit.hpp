@@ -53,6 +53,12 @@ class ValueError : public ContractError {
   using ContractError::ContractError;
 };
 
+/// The whole text as a finite number (a leading '+' allowed, no locale); throws ValueError
+/// "<what>: '<text>' is not a finite number" otherwise.
+double parse_finite(const std::string& text, const std::string& what);
+/// true/false, yes/no, 1/0, on/off; throws ValueError "<what>: '<text>' is not true or false".
+bool parse_flag(const std::string& text, const std::string& what);
+
 /// `routegraph set GRAPH ID PROPERTY VALUE`: sets a node's or a corridor's property from its
 /// text. Node: name, level (text). Corridor: name (text), width, length (measured; metres > 0),
 /// oneway (true/false, yes/no, 1/0, on/off). An empty value clears name, level, width and
