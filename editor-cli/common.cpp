@@ -7,6 +7,7 @@
 
 #include "routegraph/importers/registry/option_text.hpp"
 #include "routegraph/io/formats.hpp"
+#include "routegraph/model/edit.hpp"
 #include "routegraph/validation/validate.hpp"
 
 namespace routegraph::cli {
@@ -141,7 +142,11 @@ auto as_usage(Parse parse) {
 }  // namespace
 
 double parse_number(const std::string& text, const std::string& what) {
-  return as_usage([&] { return importers::parse_number(text, what); });
+  try {  // the model's reading, shared with `set` and the editor's API
+    return model::parse_finite(text, what);
+  } catch (const model::ValueError& e) {
+    throw UsageError(e.what());
+  }
 }
 
 double parse_positive(const std::string& text, const std::string& what) {
@@ -151,9 +156,11 @@ double parse_positive(const std::string& text, const std::string& what) {
 }
 
 bool parse_bool(const std::string& text, const std::string& what) {
-  if (text == "true" || text == "yes" || text == "1" || text == "on") return true;
-  if (text == "false" || text == "no" || text == "0" || text == "off") return false;
-  throw UsageError(what + ": '" + text + "' is not true or false");
+  try {
+    return model::parse_flag(text, what);
+  } catch (const model::ValueError& e) {
+    throw UsageError(e.what());
+  }
 }
 
 std::vector<std::string> split_commas(const std::string& text) { return importers::split_commas(text); }
