@@ -1,22 +1,19 @@
 #include "routegraph/importers/registry/option_text.hpp"
 
-#include <charconv>
 #include <cmath>
 
 #include "routegraph/usage_error.hpp"
 #include "routegraph/geo/local_frame.hpp"
+#include "routegraph/model/edit.hpp"
 
 namespace routegraph::importers {
 
 double parse_number(const std::string& text, const std::string& what) {
-  double value = 0.0;
-  const char* begin = text.data();
-  const char* end = begin + text.size();
-  if (begin != end && *begin == '+') ++begin;
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec != std::errc() || ptr != end || text.empty() || !std::isfinite(value))
-    throw UsageError(what + ": '" + text + "' is not a finite number");
-  return value;
+  try {  // one reading of numbers: the model's (shared with `set` and the editor's API)
+    return model::parse_finite(text, what);
+  } catch (const model::ValueError& e) {
+    throw UsageError(e.what());
+  }
 }
 
 std::vector<std::string> split_commas(const std::string& text) {
