@@ -227,9 +227,13 @@ class Builder {
         else merged.width = first.width ? first.width : second.width;
         kill(live[0]);
         kill(live[1]);
+        // Incidence kept up to date in place (dead entries are skipped): rebuilding it per
+        // merge would be quadratic on large imported graphs full of degree-2 nodes.
+        const std::size_t index = edges_.size();
+        at[merged.a].push_back(index);
+        at[merged.b].push_back(index);
         edges_.push_back(std::move(merged));
         again = true;
-        at = incidence();
       }
     }
   }
