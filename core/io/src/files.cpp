@@ -1,7 +1,9 @@
 // File access and format dispatch: reading whole files, atomic replacement, graph read/write.
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <cerrno>
@@ -122,7 +124,11 @@ std::string read_file(const std::filesystem::path& path) {
   return std::move(content).str();
 }
 
-void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
+namespace {
+
+/// Writes `content` to a fresh temporary beside `path` (flushed and closed); returns its name.
+/// The caller owns the temporary from then on. Throws Error (nothing left behind) on failure.
+std::filesystem::path write_temporary(const std::filesystem::path& path, std::string_view content) {
   std::error_code status_error;
   if (std::filesystem::is_directory(path, status_error))
     throw Error("cannot write " + quoted(path) + ": it is a directory");
@@ -131,12 +137,112 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
     write_all(temporary.descriptor(), content);
     if (::fsync(temporary.descriptor()) != 0) throw std::system_error(errno, std::generic_category());
     if (!temporary.close()) throw std::system_error(errno, std::generic_category());
-    if (::rename(temporary.path().c_str(), path.c_str()) != 0) throw std::system_error(errno, std::generic_category());
   } catch (const std::system_error& failure) {
     throw Error("cannot write " + quoted(path) + ": " + failure.code().message());
   }
   temporary.release();
-  sync_directory(path.parent_path());
+  return temporary.path();
+}
+
+/// The PID in a temporary's name `.NAME.tmp-PID-STAMP-COUNT` of `target`, or 0 if `name` is not one.
+pid_t temporary_pid(const std::string& name, const std::string& target_name) {
+  const std::string prefix = '.' + target_name + ".tmp-";
+  if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) return 0;
+  // The rest must be three runs of digits joined by '-'.
+  std::size_t at = prefix.size(), runs = 0;
+  long long pid = 0;
+  while (at < name.size()) {
+    const std::size_t begin = at;
+    while (at < name.size() && std::isdigit(static_cast<unsigned char>(name[at]))) ++at;
+    if (at == begin) return 0;
+    if (runs == 0) {
+      if (at - begin > 9) return 0;
+      pid = std::stoll(name.substr(begin, at - begin));
+    }
+    ++runs;
+    if (at < name.size()) {
+      if (name[at] != '-') return 0;
+      ++at;
+      if (at == name.size()) return 0;
+    }
+  }
+  return runs == 3 && pid > 0 ? static_cast<pid_t>(pid) : 0;
+}
+
+bool process_alive(pid_t pid) { return ::kill(pid, 0) == 0 || errno == EPERM; }
+
+}  // namespace
+
+std::size_t remove_stale_temporaries(const std::filesystem::path& target) noexcept {
+  std::size_t removed = 0;
+  try {
+    const auto directory = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+    const std::string target_name = target.filename().string();
+    std::error_code error;
+    std::filesystem::directory_iterator it(directory, error), end;
+    std::vector<std::filesystem::path> stale;
+    for (; !error && it != end; it.increment(error)) {
+      const std::string name = it->path().filename().string();
+      const pid_t pid = temporary_pid(name, target_name);
+      if (pid == 0 || pid == ::getpid() || process_alive(pid)) continue;
+      std::error_code type_error;
+      if (!it->is_regular_file(type_error)) continue;
+      stale.push_back(it->path());
+    }
+    for (const auto& path : stale)
+      if (::unlink(path.c_str()) == 0) ++removed;
+  } catch (...) {  // best effort: a failed clean-up never fails the write
+  }
+  return removed;
+}
+
+void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
+  OutputSet outputs;
+  outputs.stage(path, content);
+  outputs.commit();
+}
+
+OutputSet::~OutputSet() { discard(); }
+
+void OutputSet::discard() noexcept {
+  for (const Staged& staged : staged_) ::unlink(staged.temporary.c_str());
+  staged_.clear();
+}
+
+void OutputSet::stage(const std::filesystem::path& path, std::string_view content) {
+  std::filesystem::path temporary = write_temporary(path, content);
+  const auto same = std::find_if(staged_.begin(), staged_.end(), [&](const Staged& s) { return s.target == path; });
+  if (same != staged_.end()) {  // the later content wins, as with two writes
+    ::unlink(same->temporary.c_str());
+    same->temporary = std::move(temporary);
+    return;
+  }
+  try {
+    staged_.push_back({path, temporary});
+  } catch (...) {
+    ::unlink(temporary.c_str());
+    throw;
+  }
+}
+
+void OutputSet::commit() {
+  std::vector<std::filesystem::path> directories;
+  for (std::size_t i = 0; i < staged_.size(); ++i) {
+    if (::rename(staged_[i].temporary.c_str(), staged_[i].target.c_str()) != 0) {
+      const int error = errno;
+      const std::filesystem::path target = staged_[i].target;
+      staged_.erase(staged_.begin(), staged_.begin() + static_cast<std::ptrdiff_t>(i));  // renamed: no longer ours
+      discard();
+      throw Error("cannot write " + quoted(target) + ": " + std::strerror(error));
+    }
+    directories.push_back(staged_[i].target.parent_path());
+  }
+  std::vector<Staged> committed = std::move(staged_);
+  staged_.clear();
+  std::sort(directories.begin(), directories.end());
+  directories.erase(std::unique(directories.begin(), directories.end()), directories.end());
+  for (const auto& directory : directories) sync_directory(directory);
+  for (const Staged& staged : committed) remove_stale_temporaries(staged.target);
 }
 
 model::Graph parse_graph(std::string_view text, Format format, const std::string& source) {

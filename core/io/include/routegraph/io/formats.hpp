@@ -65,7 +65,43 @@ std::string write_dot(const model::Graph& graph);
 std::string read_file(const std::filesystem::path& path);
 /// Writes `content` to a temporary file beside `path`, flushes it and renames it over `path`.
 /// On any failure the temporary file is removed, `path` is untouched, and Error is thrown.
+/// Once `path` is replaced, stale temporaries of it (`.NAME.tmp-PID-...` left by a killed run
+/// whose PID is no longer alive) are removed.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
+
+/// The outputs of one run, replaced all together or not at all. stage() writes each content to
+/// a temporary file beside its target at once (so a missing folder, a target that is a
+/// directory or a full disk fail before any output is touched); commit() renames them all over
+/// their targets and removes stale temporaries of those targets (as write_file_atomic does).
+/// Destroying the set without commit() removes every temporary: the targets stay untouched.
+/// Staging the same target twice keeps the later content. Throws Error like write_file_atomic.
+class OutputSet {
+ public:
+  OutputSet() = default;
+  ~OutputSet();
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+
+  void stage(const std::filesystem::path& path, std::string_view content);
+  /// Renames every staged temporary over its target, in staging order. If a rename fails
+  /// (rare once staged: same folder), the remaining temporaries are removed and Error thrown.
+  void commit();
+  /// Removes every staged temporary (what the destructor does); the set is empty afterwards.
+  void discard() noexcept;
+  std::size_t size() const noexcept { return staged_.size(); }
+  bool empty() const noexcept { return staged_.empty(); }
+
+ private:
+  struct Staged {
+    std::filesystem::path target;
+    std::filesystem::path temporary;
+  };
+  std::vector<Staged> staged_;
+};
+
+/// Removes the temporaries `.NAME.tmp-PID-...` of `target` in its folder whose PID is no
+/// longer alive (a run killed mid-write). Returns how many were removed; never throws.
+std::size_t remove_stale_temporaries(const std::filesystem::path& target) noexcept;
 
 /// Parses text in a readable format (native or geojson); `source` names it in errors (e.g.
 /// "<stdin>"). Throws ContractError for svg/dot (write-only formats), InputError for bad text.
