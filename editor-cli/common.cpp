@@ -65,7 +65,7 @@ void add_edit_arguments(CLI::App& app, OutputTarget& target) {
 model::Graph load_graph(const std::string& path) { return io::read_graph(path); }
 
 int save_edited(const model::Graph& graph, const OutputTarget& target, const Context& context,
-                const std::string& summary) {
+                const std::string& summary, io::OutputSet* outputs) {
   const std::string destination = target.in_place ? target.graph : target.output;
   const validation::Report report = validation::validate(graph);
   if (report.has_errors()) {
@@ -77,7 +77,12 @@ int save_edited(const model::Graph& graph, const OutputTarget& target, const Con
       throw routegraph::Error("not writing " + destination + ": the edited graph has " +
                               counted(report.errors, "error-level issue") + " (--force writes it anyway)");
   }
-  io::write_graph(graph, destination);
+  if (outputs) {
+    outputs->stage(destination, io::serialise_graph(graph, io::format_from_path(destination)));
+    outputs->commit();
+  } else {
+    io::write_graph(graph, destination);
+  }
   std::string line = summary + "; wrote " + destination;
   if (report.has_errors()) line += " despite " + counted(report.errors, "error-level issue");
   note(context, line);

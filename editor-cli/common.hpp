@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "routegraph/error.hpp"
+#include "routegraph/io/formats.hpp"
 #include "routegraph/model/graph.hpp"
 #include "routegraph/validation/issue.hpp"
 
@@ -77,9 +78,10 @@ model::Graph load_graph(const std::string& path);
 /// Validates the edited graph and writes it atomically to the target. Error-level issues are
 /// printed (even when quiet); without --force they stop the write: the file stays untouched and
 /// Error is thrown (exit 1). Prints `summary` and where the graph went unless quiet.
-/// Returns kExitOk.
+/// Returns kExitOk. With `outputs`, the graph joins the run's other staged outputs and they
+/// are all committed together (on a refusal none of them is touched).
 int save_edited(const model::Graph& graph, const OutputTarget& target, const Context& context,
-                const std::string& summary);
+                const std::string& summary, io::OutputSet* outputs = nullptr);
 
 // --- output ---------------------------------------------------------------------------------
 /// A line of chatter on stdout, suppressed by --quiet.

@@ -179,11 +179,13 @@ int run_check(const CheckOptions& options, const Context& context) {
   const model::Graph graph = load_graph(options.graph);
   const model::Topology topology(graph);
   const Run r = run(options, topology, context);
-  if (!options.json.empty()) io::write_file_atomic(options.json, report_json(options, r).dump(2) + "\n");
+  io::OutputSet outputs;  // the report and the pictures, together or not at all
+  if (!options.json.empty()) outputs.stage(options.json, report_json(options, r).dump(2) + "\n");
   if (!options.svg.empty())
-    io::write_file_atomic(options.svg, evaluation::deviation_svg(r.all, "Localization error over time: " + options.drive,
-                                                                 r.start_t + options.kidnap_at));
-  if (!options.map_svg.empty()) io::write_file_atomic(options.map_svg, map_svg(graph, r));
+    outputs.stage(options.svg, evaluation::deviation_svg(r.all, "Localization error over time: " + options.drive,
+                                                         r.start_t + options.kidnap_at));
+  if (!options.map_svg.empty()) outputs.stage(options.map_svg, map_svg(graph, r));
+  outputs.commit();
   if (!context.quiet) print_summary(r);
   return r.all.converged ? kExitOk : kExitFailure;
 }

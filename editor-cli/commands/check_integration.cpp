@@ -52,6 +52,7 @@ int run_check_integration(const CheckIntegrationOptions& options, const Context&
   const double wrong_share = s.places ? static_cast<double>(s.wrong_closures) / static_cast<double>(s.places) : 0.0;
   const double closed_share =
       s.real_returns ? static_cast<double>(s.closed_returns) / static_cast<double>(s.real_returns) : NAN;
+  io::OutputSet outputs;  // the report and the places, together or not at all
   if (!options.json.empty()) {
     Json json;
     json["places"] = s.places;
@@ -69,7 +70,7 @@ int run_check_integration(const CheckIntegrationOptions& options, const Context&
     json["length_error_median_m"] = s.length_error_median_m;
     json["length_error_p95_m"] = s.length_error_p95_m;
     json["length_error_median_ratio"] = s.length_error_median_ratio;
-    io::write_file_atomic(options.json, json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
+    outputs.stage(options.json, json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
   }
   if (!options.places.empty()) {
     std::string csv = "id,x,y,visits,true_x,true_y,spread\n";
@@ -77,8 +78,9 @@ int run_check_integration(const CheckIntegrationOptions& options, const Context&
       csv += p.id + ',' + format_fixed(p.position.x(), 3) + ',' + format_fixed(p.position.y(), 3) + ',' +
              std::to_string(p.visits) + ',' + (p.visits ? format_fixed(p.truth.x(), 3) : "") + ',' +
              (p.visits ? format_fixed(p.truth.y(), 3) : "") + ',' + format_fixed(p.spread_m, 3) + '\n';
-    io::write_file_atomic(options.places, csv);
+    outputs.stage(options.places, csv);
   }
+  outputs.commit();
   if (!context.quiet) {
     std::cout << "places:          " << s.places << " (" << s.visited_places << " visited in the trace)\n"
               << "corridors:       " << s.corridors << " in " << counted(s.components, "component")

@@ -174,18 +174,21 @@ int run_import(ImportState& state, const Context& context) {
   report["validation"] = {{"errors", validation.errors}, {"warnings", validation.warnings}, {"infos", validation.infos}};
 
   if (!context.quiet) print_report(report, validation);
+  // The report, the picture and the graph are replaced together once the graph is accepted.
+  io::OutputSet outputs;
   if (!state.report_json.empty())
-    io::write_file_atomic(state.report_json, report.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
+    outputs.stage(state.report_json, report.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
   if (!state.svg.empty()) {
     io::SvgOptions svg;
     svg.overlays = imported.overlays;
-    io::write_file_atomic(state.svg, io::write_svg(graph, svg));
+    outputs.stage(state.svg, io::write_svg(graph, svg));
   }
   OutputTarget target;
   target.output = state.output;
   target.force = state.force;
   return save_edited(graph, target, context,
-                     "imported " + counted(graph.nodes.size(), "node") + ", " + counted(graph.corridors.size(), "corridor"));
+                     "imported " + counted(graph.nodes.size(), "node") + ", " + counted(graph.corridors.size(), "corridor"),
+                     &outputs);
 }
 
 }  // namespace

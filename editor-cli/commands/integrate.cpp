@@ -70,9 +70,11 @@ int run_integrate(const IntegrateOptions& options, const Context& context) {
   if (report.has_errors())
     throw Error("not writing " + options.output + ": the grown graph has " +
                 counted(report.errors, "error-level issue"));
-  io::write_graph(graph, options.output);
-  if (!options.trace.empty()) io::write_file_atomic(options.trace, trace_csv(integrator.trace()));
-  if (!options.svg.empty()) io::write_file_atomic(options.svg, svg_of(graph, drive));
+  io::OutputSet outputs;  // the graph, its trace and picture, together or not at all
+  outputs.stage(options.output, io::serialise_graph(graph, io::format_from_path(options.output)));
+  if (!options.trace.empty()) outputs.stage(options.trace, trace_csv(integrator.trace()));
+  if (!options.svg.empty()) outputs.stage(options.svg, svg_of(graph, drive));
+  outputs.commit();
 
   if (!context.quiet) {
     const auto hypotheses = integrator.hypotheses();

@@ -157,9 +157,10 @@ int run_localizability(const LocalizabilityOptions& options, const Context& cont
   if (topology.junction_count() == 0)
     throw InputError(options.graph, "the graph has no junctions (no node joins two corridors)");
   const validation::Localizability l = validation::assess_localizability(topology, options.analysis);
-  if (!options.json.empty()) io::write_file_atomic(options.json, report_json(options, topology, l).dump(2) + "\n");
-  if (!options.svg.empty())
-    io::write_file_atomic(options.svg, heat_map(graph, topology, l, options.analysis.max_corners));
+  io::OutputSet outputs;  // the report and the picture, together or not at all
+  if (!options.json.empty()) outputs.stage(options.json, report_json(options, topology, l).dump(2) + "\n");
+  if (!options.svg.empty()) outputs.stage(options.svg, heat_map(graph, topology, l, options.analysis.max_corners));
+  outputs.commit();
   if (!context.quiet) print_summary(options, topology, l);
   return kExitOk;
 }

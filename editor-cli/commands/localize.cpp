@@ -81,8 +81,10 @@ int run_localize(const LocalizeOptions& options, const Context& context) {
   const auto trace = localization::localize_drive(topology, drive, localizer, options.every,
                                                   [&](std::size_t done) { progress.update(done); });
   progress.finish();
-  io::write_file_atomic(options.output, localization::trace_csv(topology, trace));
-  if (!options.svg.empty()) io::write_file_atomic(options.svg, svg_of_trace(graph, trace));
+  io::OutputSet outputs;  // the trace and its picture, together or not at all
+  outputs.stage(options.output, localization::trace_csv(topology, trace));
+  if (!options.svg.empty()) outputs.stage(options.svg, svg_of_trace(graph, trace));
+  outputs.commit();
 
   if (!context.quiet) {
     std::cout << "samples:        " << trace.samples << " (" << format_fixed(trace.seconds, 1) << " s, "

@@ -58,8 +58,10 @@ int run_simulate(const SimulateOptions& options, const Context& context) {
   const bool csv = options.csv || std::filesystem::path(options.output).extension() == ".csv";
   if (csv) drives::write_csv(sim.drive, drive);
   else drives::write_carmen(sim.drive, drive, options.beams);
-  io::write_file_atomic(options.output, drive.str());
-  io::write_file_atomic(options.truth, truth_csv(topology, sim));
+  io::OutputSet outputs;  // the drive and its truth, together or not at all
+  outputs.stage(options.output, drive.str());
+  outputs.stage(options.truth, truth_csv(topology, sim));
+  outputs.commit();
   note(context, "simulated " + std::to_string(sim.drive.samples.size()) + " samples over " +
                     format_fixed(drives::path_length(sim.drive.samples), 1) + " m (" + std::to_string(legs.size()) +
                     " corridor legs); wrote " + options.output + " and " + options.truth);
