@@ -122,6 +122,7 @@ Json issue_json(const validation::Issue& issue) {
   json["check"] = issue.check_id;
   json["element"] = issue.element_id;
   json["message"] = issue.message;
+  if (!issue.members.empty()) json["members"] = issue.members;
   return json;
 }
 

@@ -213,8 +213,13 @@ std::optional<JunctionIndex> Topology::turn_junction_of(DirectedIndex c) const {
 
 std::string Topology::junction_label(JunctionIndex j) const {
   const Junction& junction = this->junction(j);
-  return node_ids_[corridors_[junction.in].from] + ">" + node_ids_[junction.node] + ">" +
-         node_ids_[corridors_[junction.out].to];
+  const std::string& a = node_ids_[corridors_[junction.in].from];
+  const std::string& n = node_ids_[junction.node];
+  const std::string& b = node_ids_[corridors_[junction.out].to];
+  std::string label;  // one allocation: validation labels every ambiguous junction
+  label.reserve(a.size() + n.size() + b.size() + 2);
+  label.append(a).append(1, '>').append(n).append(1, '>').append(b);
+  return label;
 }
 
 std::optional<CorridorPoint> Topology::nearest_corridor(const Vec2& p) const {

@@ -72,6 +72,11 @@ class SignatureCells {
     }
   }
   JunctionIndex member(std::size_t position) const { return entries_[position].junction; }
+  /// Calls f(range) for every non-empty cell, in cell order.
+  template <typename F>
+  void for_each_cell(F&& f) const {
+    for (const Range& r : ranges_) f(r);
+  }
   /// Counts, per cell, the junctions flagged in `flags` (crowded ones).
   void count_flagged(const std::vector<bool>& flags) {
     for (Range& r : ranges_) {
@@ -207,6 +212,29 @@ AmbiguityResult analyse_ambiguity(const model::Topology& topology, const Ambigui
     cells.for_each_neighbour_cell(junction(j), [&](const auto& range) { crowded_neighbours += range.flagged; });
     result.confusable_with[j] += crowded_neighbours - 1;
   }
+
+  // Groups: the not-unique junctions of one signature cell (cells hold junctions sorted by index).
+  cells.for_each_cell([&](const auto& range) {
+    AmbiguityGroup group;
+    for (std::size_t i = range.begin; i < range.end; ++i) {
+      const JunctionIndex j = cells.member(i);
+      if (result.corners_needed[j] != 0) continue;
+      const model::Junction& jn = junction(j);
+      if (group.members.empty()) {
+        group.min_angle_deg = group.max_angle_deg = jn.angle_deg;
+        group.min_length = group.max_length = jn.out_length;
+      } else {
+        group.min_angle_deg = std::min(group.min_angle_deg, jn.angle_deg);
+        group.max_angle_deg = std::max(group.max_angle_deg, jn.angle_deg);
+        group.min_length = std::min(group.min_length, jn.out_length);
+        group.max_length = std::max(group.max_length, jn.out_length);
+      }
+      group.members.push_back(j);
+    }
+    if (!group.members.empty()) result.groups.push_back(std::move(group));
+  });
+  std::sort(result.groups.begin(), result.groups.end(),
+            [](const AmbiguityGroup& a, const AmbiguityGroup& b) { return a.members.front() < b.members.front(); });
   return result;
 }
 

@@ -10,7 +10,12 @@ CheckContext::CheckContext(const model::Graph& graph_, const model::Topology& to
     : graph(graph_), topology(topology_), options(options_), sink_(sink) {}
 
 void CheckContext::report(Severity severity, std::string element_id, std::string message) const {
-  sink_.push_back(Issue{severity, check_id_, std::move(element_id), std::move(message)});
+  sink_.push_back(Issue{severity, check_id_, std::move(element_id), std::move(message), {}});
+}
+
+void CheckContext::report_group(Severity severity, std::vector<std::string> members, std::string message) const {
+  std::string first = members.empty() ? std::string() : members.front();
+  sink_.push_back(Issue{severity, check_id_, std::move(first), std::move(message), std::move(members)});
 }
 
 const AmbiguityResult& CheckContext::ambiguity() const {
@@ -30,7 +35,7 @@ Report validate(const model::Graph& graph, const Registry& registry, const std::
     // A failing check must not hide the results of the others: report it and go on.
     auto failed = [&](const std::string& what) {
       report.issues.push_back({Severity::error, "internal.check_failed", "",
-                               "check '" + check->id + "' failed: " + what});
+                               "check '" + check->id + "' failed: " + what, {}});
     };
     try {
       check->run(context);

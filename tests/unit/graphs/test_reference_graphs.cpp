@@ -142,8 +142,12 @@ TEST(ReferenceGraphs, SymmetricWingsAreFlaggedAsIndistinguishable) {
   const auto flagged = issues_of(validation::validate(graph), "ambiguity.indistinguishable");
   ASSERT_FALSE(flagged.empty());
 
-  std::set<std::string> labels;
-  for (const validation::Issue& issue : flagged) labels.insert(issue.element_id);
+  std::set<std::string> labels;  // every member of every look-alike group
+  for (const validation::Issue& issue : flagged) {
+    ASSERT_FALSE(issue.members.empty());
+    EXPECT_EQ(issue.members.front(), issue.element_id);
+    labels.insert(issue.members.begin(), issue.members.end());
+  }
   for (const std::string& label : labels) {
     // Only junctions in or at the foot of a wing are ambiguous; the rest is asymmetric.
     EXPECT_TRUE(label.find("-ring-") != std::string::npos || label.find("wing-foot") != std::string::npos) << label;
@@ -155,7 +159,11 @@ TEST(ReferenceGraphs, SymmetricWingsAreFlaggedAsIndistinguishable) {
 
 TEST(ReferenceGraphs, CampusAndOfficeAreLessAmbiguousThanTheSymmetricWings) {
   auto flagged_in = [](const Documented& documented) {
-    return issues_of(validation::validate(io::read_graph(path_of(documented.file))), "ambiguity.indistinguishable").size();
+    std::size_t junctions = 0;  // members of the look-alike groups
+    for (const auto& issue : issues_of(validation::validate(io::read_graph(path_of(documented.file))),
+                                       "ambiguity.indistinguishable"))
+      junctions += issue.members.size();
+    return junctions;
   };
   const std::size_t wing = flagged_in(kWing);
   EXPECT_LT(flagged_in(kCampus), wing);

@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <set>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -121,19 +123,41 @@ TEST(Ambiguity, RejectsZeroCorners) {
   EXPECT_THROW(analyse_ambiguity(Topology(symmetric_wings()), options), routegraph::ContractError);
 }
 
-TEST(Ambiguity, ChecksReportJunctionsAndSummary) {
+TEST(Ambiguity, ChecksReportGroupsAndSummary) {
   const auto list = issues(symmetric_wings(), "ambiguity.*");
-  ASSERT_EQ(list.size(), 13u);
-  EXPECT_EQ(list[0].check_id, "ambiguity.indistinguishable");
-  EXPECT_THAT(list[0].element_id, testing::MatchesRegex("[A-Za-z0-9]+>[A-Za-z0-9]+>[A-Za-z0-9]+"));
-  EXPECT_THAT(list[0].message, testing::HasSubstr("other junction"));
+  ASSERT_GE(list.size(), 2u);
+  ASSERT_LT(list.size(), 13u);  // fewer issues than the 12 confused junctions: one per group
+  std::set<std::string> members;
+  for (std::size_t i = 0; i + 1 < list.size(); ++i) {
+    EXPECT_EQ(list[i].check_id, "ambiguity.indistinguishable");
+    ASSERT_FALSE(list[i].members.empty());
+    EXPECT_EQ(list[i].element_id, list[i].members.front());
+    EXPECT_THAT(list[i].element_id, testing::MatchesRegex("[A-Za-z0-9]+>[A-Za-z0-9]+>[A-Za-z0-9]+"));
+    EXPECT_THAT(list[i].message, testing::HasSubstr("still confused after 3 corners"));
+    for (const auto& m : list[i].members) EXPECT_TRUE(members.insert(m).second) << m << " in two groups";
+  }
+  EXPECT_EQ(members.size(), 12u);  // every confused junction in exactly one group
   EXPECT_EQ(list.back().check_id, "ambiguity.summary");
   EXPECT_EQ(list.back().element_id, "");
-  EXPECT_EQ(list.back().message, "unique after 1/2/3 corners: 0/0/0 of 12 junctions");
+  EXPECT_THAT(list.back().message, testing::StartsWith("unique after 1/2/3 corners: 0/0/0 of 12 junctions; 12 not unique in "));
 
   const auto clean = issues(asymmetric_wings(), "ambiguity.*");
   ASSERT_EQ(clean.size(), 1u);
-  EXPECT_THAT(clean[0].message, testing::EndsWith("/12/12 of 12 junctions"));
+  EXPECT_THAT(clean[0].message, testing::HasSubstr("/12/12 of 12 junctions"));
+}
+
+TEST(Ambiguity, GroupsPartitionTheConfusedJunctions) {
+  const auto result = analyse_ambiguity(Topology(symmetric_wings()));
+  std::size_t total = 0;
+  for (const auto& group : result.groups) {
+    ASSERT_FALSE(group.members.empty());
+    EXPECT_TRUE(std::is_sorted(group.members.begin(), group.members.end()));
+    EXPECT_LE(group.min_angle_deg, group.max_angle_deg);
+    EXPECT_LE(group.min_length, group.max_length);
+    for (auto j : group.members) EXPECT_EQ(result.corners_needed[j], 0);
+    total += group.members.size();
+  }
+  EXPECT_EQ(total, 12u);
 }
 
 // validate() hands the ambiguity checks' analysis to its caller, so that a summary does not

@@ -40,7 +40,12 @@ TEST(LargeGraphs, GridOfHundredThousandNodesValidates) {
   EXPECT_EQ(count_of(report, "topology.not_strongly_connected"), 0u);
   EXPECT_EQ(count_of(report, "node.coincident"), 0u);
   EXPECT_EQ(count_of(report, "ambiguity.summary"), 1u);
-  EXPECT_GT(count_of(report, "ambiguity.indistinguishable"), 100000u);  // a grid all looks alike
+  // A grid all looks alike: >100000 confused junctions, in a few look-alike groups.
+  std::size_t groups = 0, members = 0;
+  for (const auto& issue : report.issues)
+    if (issue.check_id == "ambiguity.indistinguishable") ++groups, members += issue.members.size();
+  EXPECT_GT(members, 100000u);
+  EXPECT_LT(groups, 1000u);
 }
 
 TEST(LargeGraphs, LongOneWayRingIsOneStrongComponent) {

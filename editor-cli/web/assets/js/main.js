@@ -35,10 +35,14 @@ const editor = {
       const rank = { error: 3, warning: 2, info: 1 };
       state.issueLevel = new Map();
       for (const issue of validation.body.issues) {
-        const element = panel.elementOf(issue);
-        if (!element || issue.severity === "info") continue;
-        const before = state.issueLevel.get(element.id);
-        if (!before || rank[issue.severity] > rank[before]) state.issueLevel.set(element.id, issue.severity);
+        if (issue.severity === "info") continue;
+        // A group issue (ambiguity.indistinguishable) marks every member.
+        for (const id of issue.members || [issue.element]) {
+          const element = panel.elementOf({ element: id });
+          if (!element) continue;
+          const before = state.issueLevel.get(element.id);
+          if (!before || rank[issue.severity] > rank[before]) state.issueLevel.set(element.id, issue.severity);
+        }
       }
       panel.showIssues(validation.body);
       panel.showStatus(session.body);

@@ -26,6 +26,15 @@ struct AmbiguityOptions {
   std::size_t max_candidates = 256;
 };
 
+/// Junctions still confused after max_corners whose own signatures fall into one signature
+/// cell (turn angle x log outgoing length, cells as large as the tolerances): a class of
+/// look-alike junctions, reported as one issue.
+struct AmbiguityGroup {
+  std::vector<model::JunctionIndex> members;  ///< in junction order (non-empty)
+  double min_angle_deg = 0.0, max_angle_deg = 0.0;  ///< observed over the members
+  double min_length = 0.0, max_length = 0.0;        ///< metres, observed over the members
+};
+
 struct AmbiguityResult {
   std::size_t junctions = 0;                ///< ordinary junctions compared
   std::vector<std::size_t> unique_after;    ///< [k-1]: junctions unique after k corners
@@ -36,6 +45,10 @@ struct AmbiguityResult {
   /// (for a crowded junction an upper bound: crowded junctions in neighbouring cells count).
   std::vector<std::size_t> confusable_with;
   std::size_t crowded = 0;  ///< junctions over max_candidates, treated conservatively
+  /// Every junction with corners_needed == 0 in exactly one group; groups ordered by their
+  /// first member. Their count is bounded by the number of signature cells (a few thousand
+  /// at the default tolerances), whatever the size of the graph.
+  std::vector<AmbiguityGroup> groups;
 };
 
 /// Matching pairs are found by sorting junctions into cells of (angle, log length) no smaller

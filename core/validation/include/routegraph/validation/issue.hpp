@@ -17,6 +17,9 @@ struct Issue {
   std::string check_id;    ///< dotted id, e.g. "topology.unreachable_node"
   std::string element_id;  ///< node, corridor or junction ("a>n>b") id; empty for the graph
   std::string message;     ///< one line, for people
+  /// For an issue about a group of elements (ambiguity.indistinguishable): every member id,
+  /// element_id being the first. Empty otherwise.
+  std::vector<std::string> members;
 };
 
 /// True if any issue is at error level.

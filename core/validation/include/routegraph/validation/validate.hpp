@@ -38,6 +38,8 @@ class CheckContext {
   const model::Topology& topology;
   const Options& options;
   void report(Severity severity, std::string element_id, std::string message) const;
+  /// An issue about a group: element_id = the first member (members must not be empty).
+  void report_group(Severity severity, std::vector<std::string> members, std::string message) const;
   void set_check_id(std::string id) { check_id_ = std::move(id); }
   /// analyse_ambiguity(topology, options.ambiguity), computed on first use and shared by the
   /// checks of one validate() run. Throws ContractError like analyse_ambiguity.
