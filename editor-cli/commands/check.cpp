@@ -147,10 +147,9 @@ void print_summary(const Run& r) {
             << " (share right per confidence bin; judged with >= " << r.calibration.min_samples << " samples)\n";
   for (const auto& bin : r.calibration.bins) {
     if (bin.samples == 0) continue;
-    const bool failing = bin.samples >= r.calibration.min_samples && bin.share_right < bin.lower;
     std::cout << "  confidence " << format_fixed(bin.lower, 1) << "-" << format_fixed(bin.upper, 1) << ": "
               << bin.samples << " samples, " << percent(bin.share_right) << " right"
-              << (bin.samples < r.calibration.min_samples ? " (too few to judge)" : failing ? "  <- below the bin" : "")
+              << (!bin.judged ? " (too few to judge)" : bin.failing ? "  <- below the bin" : "")
               << '\n';
   }
   if (r.after_kidnap) {

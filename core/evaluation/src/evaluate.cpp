@@ -202,7 +202,9 @@ Calibration calibration(const Evaluation& evaluation, const CalibrationOptions& 
   for (CalibrationBin& bin : result.bins) {
     if (bin.samples == 0) continue;
     bin.share_right = static_cast<double>(bin.right) / static_cast<double>(bin.samples);
-    if (bin.samples >= options.min_samples && bin.share_right < bin.lower) {
+    bin.judged = bin.samples >= options.min_samples;
+    bin.failing = bin.judged && bin.share_right < bin.lower;
+    if (bin.failing) {
       result.calibrated = false;
       result.failing_bins.push_back(bin.lower);
     }

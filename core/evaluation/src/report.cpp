@@ -134,8 +134,7 @@ void add_reliability_panel(std::string& out, const Calibration& calibration, dou
                   y_of(bin.lower));
     bound += buffer;
     if (bin.samples == 0) continue;
-    const bool judged = bin.samples >= calibration.min_samples;
-    const char* fill = !judged ? "#d0d0d0" : bin.share_right < bin.lower ? "#d62728" : "#2ca02c";
+    const char* fill = !bin.judged ? "#d0d0d0" : bin.failing ? "#d62728" : "#2ca02c";
     add("<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"%s\"><title>confidence "
         "%.1f-%.1f: %zu of %zu right</title></rect>\n",
         x_of(bin.lower) + 1, y_of(bin.share_right), (bin.upper - bin.lower) * width - 2,

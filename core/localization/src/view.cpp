@@ -32,11 +32,7 @@ struct Edge {
   bool has_measured = false;     // some original carries a measured length
   bool alive = true;
   bool oneway() const { return backward.empty(); }
-  double length() const {
-    double sum = 0.0;
-    for (std::size_t i = 1; i < line.size(); ++i) sum += (line[i] - line[i - 1]).norm();
-    return sum;
-  }
+  double length() const;
   void reverse() {
     std::swap(a, b);
     std::reverse(line.begin(), line.end());
@@ -49,6 +45,8 @@ double polyline_length(const std::vector<Vec2>& line) {
   for (std::size_t i = 1; i < line.size(); ++i) sum += (line[i] - line[i - 1]).norm();
   return sum;
 }
+
+double Edge::length() const { return polyline_length(line); }
 
 // The point `distance` metres along `line` from its start (its end if shorter).
 Vec2 along(const std::vector<Vec2>& line, double distance) {

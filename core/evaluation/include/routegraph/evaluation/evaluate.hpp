@@ -95,6 +95,8 @@ struct CalibrationBin {
   std::size_t samples = 0;          ///< scored rows with an estimate in the bin
   std::size_t right = 0;            ///< of them, RowScore::estimate_right
   double share_right = std::numeric_limits<double>::quiet_NaN();  ///< right / samples; NaN if empty
+  bool judged = false;   ///< samples >= CalibrationOptions::min_samples
+  bool failing = false;  ///< judged and share_right below lower
 };
 
 struct CalibrationOptions {
