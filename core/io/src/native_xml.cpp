@@ -148,13 +148,17 @@ class NativeReader {
     model::Graph graph;
     graph.name = optional_text(root, "name").value_or("");
     graph.georeferenced = boolean(root, "georeferenced").value_or(false);
-    bool seen_nodes = false, seen_corridors = false;
+    bool seen_nodes = false, seen_corridors = false, seen_levels = false;
     for_each_child(root, [&](const XMLElement& child) {
       std::string_view name = child.Name();
       if (name == "origin") {
         if (graph.origin) fail(child.GetLineNum(), "origin", "more than one <origin>");
         graph.origin = read_origin(child);
         graph.georeferenced = true;  // a graph with an origin is geo-referenced (docs/format.md)
+      } else if (name == "levels") {
+        if (seen_levels) fail(child.GetLineNum(), "levels", "more than one <levels> section");
+        seen_levels = true;
+        read_levels(child, graph);
       } else if (name == "nodes") {
         if (seen_nodes) fail(child.GetLineNum(), "nodes", "more than one <nodes> section");
         seen_nodes = true;
@@ -164,7 +168,7 @@ class NativeReader {
         seen_corridors = true;
         read_corridors(child, graph);
       } else {
-        unknown_child(root, child, "origin, nodes, corridors");
+        unknown_child(root, child, "origin, levels, nodes, corridors");
       }
     });
     return graph;
@@ -182,6 +186,20 @@ class NativeReader {
            "lat/lon out of range (" + detail::format_shortest(origin.lat) + ", " +
                detail::format_shortest(origin.lon) + "): lat must be in [-90, 90], lon in [-180, 180]");
     return origin;
+  }
+
+  void read_levels(const XMLElement& section, model::Graph& graph) {
+    check_attributes(section, {});
+    for_each_child(section, [&](const XMLElement& element) {
+      if (std::string_view(element.Name()) != "level") unknown_child(section, element, "level");
+      check_attributes(element, {"id", "elevation", "name"});
+      for_each_child(element, [&](const XMLElement& child) { unknown_child(element, child, "nothing"); });
+      model::Level level;
+      level.id = text_attribute(element, "id");
+      level.elevation = number(element, "elevation", false);
+      level.name = optional_text(element, "name");
+      graph.levels.push_back(std::move(level));
+    });
   }
 
   void read_nodes(const XMLElement& section, model::Graph& graph) {
@@ -208,7 +226,7 @@ class NativeReader {
   }
 
   model::Corridor read_corridor(const XMLElement& element) {
-    check_attributes(element, {"id", "from", "to", "width", "length", "oneway", "name"});
+    check_attributes(element, {"id", "from", "to", "width", "length", "oneway", "name", "vertical", "shaft"});
     model::Corridor corridor;
     corridor.id = text_attribute(element, "id");
     corridor.from = text_attribute(element, "from");
@@ -217,6 +235,15 @@ class NativeReader {
     corridor.measured_length = number(element, "length", false);
     corridor.oneway = boolean(element, "oneway").value_or(false);
     corridor.name = optional_text(element, "name");
+    if (auto kind_text = optional_text(element, "vertical")) {
+      auto kind = model::parse_vertical_kind(*kind_text);
+      if (!kind)
+        fail(element.GetLineNum(), "corridor",
+             "vertical=\"" + *kind_text + "\" is not one of lift, stairs, ramp, escalator");
+      corridor.vertical = model::VerticalLink{*kind, optional_text(element, "shaft").value_or("")};
+    } else if (element.Attribute("shaft")) {
+      fail(element.GetLineNum(), "corridor", "shaft= without vertical= (say which kind of link it is)");
+    }
     for_each_child(element, [&](const XMLElement& child) {
       std::string_view name = child.Name();
       for_each_child(child, [&](const XMLElement& inner) { unknown_child(child, inner, "nothing"); });
@@ -279,6 +306,10 @@ void write_corridor(std::string& out, const model::Corridor& corridor) {
   element.optional_number("width", corridor.width).optional_number("length", corridor.measured_length);
   if (corridor.oneway) element.text("oneway", "true");
   element.optional_text("name", corridor.name);
+  if (corridor.vertical) {
+    element.text("vertical", model::to_string(corridor.vertical->kind));
+    if (!corridor.vertical->shaft.empty()) element.text("shaft", corridor.vertical->shaft);
+  }
   if (corridor.geometry.empty() && corridor.provenance.empty()) return element.close_empty();
   element.open();
   for (const auto& point : corridor.geometry) ElementWriter(out, 3, "point").number("x", point.x()).number("y", point.y()).close_empty();
@@ -304,6 +335,16 @@ std::string write_native(const model::Graph& graph) {
     origin.number("lat", graph.origin->lat).number("lon", graph.origin->lon);
     if (graph.origin->alt != 0.0) origin.number("alt", graph.origin->alt);
     origin.close_empty();
+  }
+  if (!graph.levels.empty()) {
+    ElementWriter(out, 1, "levels").open();
+    for (const auto& level : graph.levels)
+      ElementWriter(out, 2, "level")
+          .text("id", level.id)
+          .optional_number("elevation", level.elevation)
+          .optional_text("name", level.name)
+          .close_empty();
+    close_element(out, 1, "levels");
   }
   if (graph.nodes.empty()) {
     ElementWriter(out, 1, "nodes").close_empty();

@@ -19,6 +19,23 @@ const Node* Graph::find_node(const std::string& id) const { return find_by_id(no
 Node* Graph::find_node(const std::string& id) { return find_by_id(nodes, id); }
 const Corridor* Graph::find_corridor(const std::string& id) const { return find_by_id(corridors, id); }
 Corridor* Graph::find_corridor(const std::string& id) { return find_by_id(corridors, id); }
+const Level* Graph::find_level(const std::string& id) const { return find_by_id(levels, id); }
+
+const char* to_string(VerticalKind kind) {
+  switch (kind) {
+    case VerticalKind::lift: return "lift";
+    case VerticalKind::stairs: return "stairs";
+    case VerticalKind::ramp: return "ramp";
+    case VerticalKind::escalator: return "escalator";
+  }
+  return "lift";
+}
+
+std::optional<VerticalKind> parse_vertical_kind(const std::string& text) {
+  for (VerticalKind kind : {VerticalKind::lift, VerticalKind::stairs, VerticalKind::ramp, VerticalKind::escalator})
+    if (text == to_string(kind)) return kind;
+  return std::nullopt;
+}
 
 double polyline_length(const std::vector<Vec2>& polyline) {
   double length = 0.0;

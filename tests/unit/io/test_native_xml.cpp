@@ -45,6 +45,31 @@ TEST(NativeXml, HandMadeGraphRoundTripsExactly) {
   EXPECT_NE(text.find("Stair&apos;s top"), std::string::npos);
 }
 
+TEST(NativeXml, LevelsAndVerticalLinksRoundTrip) {
+  model::Graph graph;
+  graph.levels.push_back({"0", 0.0, std::string("Ground floor")});
+  graph.levels.push_back({"1", 4.5, std::nullopt});
+  graph.nodes.push_back({"a", std::nullopt, {1.0, 2.0}, std::string("0")});
+  graph.nodes.push_back({"b", std::nullopt, {1.0, 2.0}, std::string("1")});
+  model::Corridor lift;
+  lift.id = "lift-a";
+  lift.from = "a";
+  lift.to = "b";
+  lift.vertical = model::VerticalLink{model::VerticalKind::lift, "L1"};
+  graph.corridors.push_back(lift);
+  const std::string text = write_native(graph);
+  EXPECT_NE(text.find("<level id=\"1\" elevation=\"4.5\"/>"), std::string::npos) << text;
+  EXPECT_NE(text.find("vertical=\"lift\" shaft=\"L1\""), std::string::npos) << text;
+  const model::Graph back = parse_native(text, "levels.rgx");
+  ASSERT_EQ(back.levels.size(), 2u);
+  EXPECT_EQ(back.levels[0].name, "Ground floor");
+  EXPECT_EQ(back.levels[1].elevation, 4.5);
+  ASSERT_TRUE(back.corridors[0].vertical);
+  EXPECT_EQ(back.corridors[0].vertical->kind, model::VerticalKind::lift);
+  EXPECT_EQ(back.corridors[0].vertical->shaft, "L1");
+  EXPECT_EQ(write_native(back), text);
+}
+
 TEST(NativeXml, DefaultsAreOmittedAndOrderIsFixed) {
   model::Graph graph;
   graph.nodes.push_back({"a", std::nullopt, {1.0, 2.0}, std::nullopt});
@@ -196,6 +221,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"origin_lon_range", kHead + "<origin lat=\"1\" lon=\"-180.5\"/></routegraph>", 3, "out of range"},
         BadInput{"origin_nan", kHead + "<origin lat=\"nan\" lon=\"2\"/></routegraph>", 3, "out of range"},
         BadInput{"origin_missing_lon", kHead + "<origin lat=\"1\"/></routegraph>", 3, "missing required attribute 'lon'"},
+        BadInput{"bad_vertical", kHead + "<corridors>\n<corridor id=\"c\" from=\"a\" to=\"b\" vertical=\"rope\"/></corridors></routegraph>",
+                 4, "vertical=\"rope\" is not one of lift, stairs, ramp, escalator"},
+        BadInput{"shaft_without_vertical", kHead + "<corridors><corridor id=\"c\" from=\"a\" to=\"b\" shaft=\"L1\"/></corridors></routegraph>",
+                 3, "shaft= without vertical="},
+        BadInput{"two_level_sections", kHead + "<levels/>\n<levels/></routegraph>", 4, "more than one <levels>"},
         BadInput{"bad_oneway", kHead + "<corridors><corridor id=\"c\" from=\"a\" to=\"b\" oneway=\"yes\"/></corridors></routegraph>",
                  3, "'oneway' must be 'true' or 'false'"},
         BadInput{"two_node_sections", kHead + "<nodes/>\n<nodes/></routegraph>", 4, "more than one <nodes>"},

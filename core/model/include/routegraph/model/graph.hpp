@@ -19,7 +19,28 @@ struct Node {
   std::string id;                    ///< unique within the graph
   std::optional<std::string> name;   ///< human label
   Vec2 position{0.0, 0.0};           ///< metres, local frame
-  std::optional<std::string> level;  ///< building level/floor, free text ("0", "UG1")
+  std::optional<std::string> level;  ///< building level/floor id ("0", "UG1"); see Graph::levels
+};
+
+/// How a vertical link carries the robot between levels.
+enum class VerticalKind { lift, stairs, ramp, escalator };
+
+/// A corridor that joins two levels (its end nodes carry different `Node::level`s).
+struct VerticalLink {
+  VerticalKind kind = VerticalKind::lift;
+  std::string shaft;  ///< id of the lift or stair (shared by every link of one lift); may be empty
+};
+
+/// "lift", "stairs", "ramp", "escalator".
+const char* to_string(VerticalKind kind);
+/// Inverse of to_string; std::nullopt for any other text.
+std::optional<VerticalKind> parse_vertical_kind(const std::string& text);
+
+/// A building level (floor). Nodes name it through `Node::level`.
+struct Level {
+  std::string id;                    ///< the id nodes refer to
+  std::optional<double> elevation;   ///< metres above the building's reference, up positive
+  std::optional<std::string> name;   ///< human label ("Ground floor")
 };
 
 /// A physical corridor between two nodes. Two-way unless `oneway`; each physical corridor
@@ -35,6 +56,7 @@ struct Corridor {
                                         ///< empty means the straight segment between the nodes
   std::optional<std::string> name;      ///< human label
   std::vector<std::string> provenance;  ///< source feature ids (e.g. "osm:way/123")
+  std::optional<VerticalLink> vertical; ///< set: a lift, stairs, ramp or escalator between levels
 };
 
 /// WGS84 geodetic origin of the local ENU frame.
@@ -48,6 +70,7 @@ struct Graph {
   std::string name;                 ///< optional graph name
   std::optional<GeoOrigin> origin;  ///< set: positions are ENU metres about this origin
   bool georeferenced = false;       ///< declared geo-referenced (must then carry an origin)
+  std::vector<Level> levels;        ///< declared levels, in file order (nodes may name others)
   std::vector<Node> nodes;          ///< in stable (file) order
   std::vector<Corridor> corridors;  ///< in stable (file) order
 
@@ -57,6 +80,7 @@ struct Graph {
   Node* find_node(const std::string& id);
   const Corridor* find_corridor(const std::string& id) const;
   Corridor* find_corridor(const std::string& id);
+  const Level* find_level(const std::string& id) const;
 };
 
 /// Sum of segment lengths of a polyline, metres. Empty or single point: 0.
