@@ -9,7 +9,8 @@
 # Usage: scripts/evaluate-independent.sh [SEEDS] [WORKDIR]     (default "1 2 3 4 5 6 7 8 9 10")
 #   ROUTEGRAPH_BIN (build/editor-cli/routegraph), ROUTEGRAPH_SHARED_DATA (../shared/data),
 #   EVALUATE_BUILDINGS (all: csail intel aces freiburg-101 freiburg-campus),
-#   EVALUATE_MODELS ("acceptance b21"), EVALUATE_ORIGINS ("map authored trajectory").
+#   EVALUATE_MODELS ("acceptance b21"), EVALUATE_ORIGINS ("map authored trajectory"),
+#   EVALUATE_ENGINE (routeloc: the paper's corner matching; shape: the path-shape filter).
 # Maps of the buildings without one are ray-traced from their corrected logs by
 # ../shared/tools/gridmap.py (needs Debian's python3 with python3-numpy) and kept in WORKDIR, so
 # a second run with the same WORKDIR skips them. Per-run JSON reports stay in WORKDIR/runs.
@@ -23,6 +24,7 @@ work=${2:-$(mktemp -d)}
 buildings=${EVALUATE_BUILDINGS:-csail intel aces freiburg-101 freiburg-campus}
 models=${EVALUATE_MODELS:-acceptance b21}
 origins=${EVALUATE_ORIGINS:-map authored trajectory}
+engine=${EVALUATE_ENGINE:-routeloc}
 python=/usr/bin/python3  # Debian's, which has numpy (a python3 earlier on PATH may not)
 mkdir -p "$work/maps" "$work/graphs" "$work/runs"
 
@@ -101,20 +103,21 @@ for b in $buildings; do
     graph=$(graph_of "$b" "$origin")
     [ -n "$graph" ] || continue
     label=$origin; [ "$origin" = trajectory ] && label="trajectory (baseline: made from this drive)"
+    [ "$engine" = routeloc ] || label="$label, $engine engine"
     for model in $models; do
       reports=()
       for seed in $seeds; do
         drive=$work/runs/$b-$model-$seed.log
         [ -f "$drive" ] || "$rg" -q degrade "$log" --seed "$seed" $(degrade_options "$model") -o "$drive"
-        report=$work/runs/$b-$origin-$model-$seed.json
-        "$rg" -q check "$graph" "$drive" --truth "$log" --json "$report" || true
+        report=$work/runs/$b-$origin-$model-$seed-$engine.json
+        "$rg" -q check "$graph" "$drive" --truth "$log" --engine "$engine" --json "$report" || true
         reports+=("$report")
       done
       summarise "$b" "$label" "$model" "corrected log + degrade, seeds $(echo $seeds | tr ' ' ',')" "${reports[@]}"
     done
     if [ "$b" = csail ] && [ -f "$data/mit-csail.clf" ]; then
-      report=$work/runs/csail-$origin-raw.json
-      "$rg" -q check "$graph" "$data/mit-csail.clf" --truth "$log" --pair scans --json "$report" || true
+      report=$work/runs/csail-$origin-raw-$engine.json
+      "$rg" -q check "$graph" "$data/mit-csail.clf" --truth "$log" --pair scans --engine "$engine" --json "$report" || true
       summarise "$b" "$label" "real b21 odometry" "raw mit-csail.clf" "$report"
     fi
   done

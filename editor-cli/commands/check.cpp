@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "commands/commands.hpp"
+#include "commands/live.hpp"
 #include "progress.hpp"
 #include "trace_picture.hpp"
 #include "routegraph/drives/reader.hpp"
@@ -21,6 +22,7 @@ struct CheckOptions {
   double kidnap_at = std::numeric_limits<double>::quiet_NaN();
   double confident = localization::LocalizerOptions{}.confident;
   bool skip_bad_lines = false;
+  std::string engine = "routeloc";
 };
 
 struct Run {
@@ -54,11 +56,10 @@ Run run(const CheckOptions& options, const model::Topology& topology, const Cont
       throw UsageError("--pair sample needs one truth pose per drive sample (" + std::to_string(truth.samples.size()) +
                        " vs " + std::to_string(drive.samples.size()) + ")");
   }
-  localization::LocalizerOptions localizer;
-  localizer.confident = options.confident;
   Progress progress(context.quiet, "localizing", drive.samples.size());
   Run result;
-  result.trace = localization::localize_drive(topology, drive, localizer, 1, [&](std::size_t d) { progress.update(d); });
+  result.trace = run_engine(options.engine, options.confident, topology, drive, 1,
+                            [&](std::size_t d) { progress.update(d); });
   progress.finish();
   result.start_t = drive.samples.front().t;
   result.all = score(topology, result.trace, truth, per_sample);
@@ -208,6 +209,7 @@ Registration register_check(CLI::App& app, const Context& context) {
         sub.add_option("--confident", o.confident, "confidence at which the robot counts as localized")
             ->check(CLI::Range(0.0, 1.0));
         sub.add_flag("--skip-bad-lines", o.skip_bad_lines, "skip malformed drive lines instead of failing");
+        add_engine_option(sub, o.engine);
       },
       run_check);
 }

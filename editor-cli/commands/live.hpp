@@ -7,6 +7,7 @@
 #include "common.hpp"
 #include "routegraph/drives/reader.hpp"
 #include "routegraph/localization/localizer.hpp"
+#include "routegraph/localization/trace.hpp"
 
 namespace routegraph::cli {
 
@@ -22,6 +23,14 @@ void stream_drive(const std::string& drive, const drives::ReadOptions& options,
 /// x, y, confidence}] (the best places, best first). Metres rounded to mm, confidence to 1e-4.
 Json estimate_json(const model::Topology& topology, const localization::Estimate& estimate,
                    const std::vector<localization::Estimate>& alternatives, double confident);
+
+/// `--engine routeloc|shape` (default routeloc) for localize and check.
+void add_engine_option(CLI::App& sub, std::string& engine);
+
+/// Localizes `drive` with the named engine ("routeloc" or "shape"), `confident` its threshold.
+localization::Trace run_engine(const std::string& engine, double confident, const model::Topology& topology,
+                               const drives::Drive& drive, std::size_t every,
+                               const std::function<void(std::size_t)>& progress);
 
 /// Writes one JSON line and flushes it.
 void print_json_line(const Json& json);

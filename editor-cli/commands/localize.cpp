@@ -25,6 +25,7 @@ struct LocalizeOptions {
   std::size_t every = 1;
   bool skip_bad_lines = false, stream = false;
   double confident = localization::LocalizerOptions{}.confident;
+  std::string engine = "routeloc";
 };
 
 std::string svg_of_trace(const model::Graph& graph, const localization::Trace& trace) {
@@ -38,10 +39,8 @@ std::string svg_of_trace(const model::Graph& graph, const localization::Trace& t
 // To `per` parts of a unit (1000: millimetres for metres), so that JSON lines print short numbers.
 double rounded(double value, double per) { return std::round(value * per) / per; }
 
-int run_stream(const LocalizeOptions& options, const model::Topology& topology) {
-  localization::LocalizerOptions localizer_options;
-  localizer_options.confident = options.confident;
-  localization::RouteLocalizer localizer(topology, localizer_options);
+template <typename Localizer>
+int stream_with(Localizer& localizer, const LocalizeOptions& options, const model::Topology& topology) {
   drives::ReadOptions read;
   read.skip_bad_lines = options.skip_bad_lines;
   std::string last;
@@ -60,6 +59,19 @@ int run_stream(const LocalizeOptions& options, const model::Topology& topology) 
   return kExitOk;
 }
 
+int run_stream(const LocalizeOptions& options, const model::Topology& topology) {
+  if (options.engine == "shape") {
+    localization::ShapeOptions shape;
+    shape.confident = options.confident;
+    localization::ShapeLocalizer localizer(topology, shape);
+    return stream_with(localizer, options, topology);
+  }
+  localization::LocalizerOptions localizer_options;
+  localizer_options.confident = options.confident;
+  localization::RouteLocalizer localizer(topology, localizer_options);
+  return stream_with(localizer, options, topology);
+}
+
 int run_localize(const LocalizeOptions& options, const Context& context) {
   if (options.stream && (!options.output.empty() || !options.svg.empty() || options.every != 1))
     throw UsageError("--stream writes JSON lines to standard output: -o, --svg and --every do not apply");
@@ -75,11 +87,9 @@ int run_localize(const LocalizeOptions& options, const Context& context) {
     for (const auto& warning : drive.warnings) std::cout << "warning: " << warning << '\n';
     std::cout << "warning: skipped " << drive.skipped_lines << " malformed line(s) of " << options.drive << '\n';
   }
-  localization::LocalizerOptions localizer;
-  localizer.confident = options.confident;
   Progress progress(context.quiet, "localizing", drive.samples.size());
-  const auto trace = localization::localize_drive(topology, drive, localizer, options.every,
-                                                  [&](std::size_t done) { progress.update(done); });
+  const auto trace = run_engine(options.engine, options.confident, topology, drive, options.every,
+                                [&](std::size_t done) { progress.update(done); });
   progress.finish();
   io::OutputSet outputs;  // the trace and its picture, together or not at all
   outputs.stage(options.output, localization::trace_csv(topology, trace));
@@ -130,6 +140,26 @@ void stream_drive(const std::string& drive, const drives::ReadOptions& options,
   if (total == 0) throw InputError(from_stdin ? "<stdin>" : drive, "holds no samples");
 }
 
+void add_engine_option(CLI::App& sub, std::string& engine) {
+  sub.add_option("--engine", engine,
+                 "routeloc: the paper's corner matching (default); shape: the path-shape particle filter "
+                 "(experimental, docs/localization.md)")
+      ->check(CLI::IsMember({"routeloc", "shape"}));
+}
+
+localization::Trace run_engine(const std::string& engine, double confident, const model::Topology& topology,
+                               const drives::Drive& drive, std::size_t every,
+                               const std::function<void(std::size_t)>& progress) {
+  if (engine == "shape") {
+    localization::ShapeOptions shape;
+    shape.confident = confident;
+    return localization::localize_drive(topology, drive, shape, every, progress);
+  }
+  localization::LocalizerOptions localizer;
+  localizer.confident = confident;
+  return localization::localize_drive(topology, drive, localizer, every, progress);
+}
+
 Json estimate_json(const model::Topology& topology, const localization::Estimate& estimate,
                    const std::vector<localization::Estimate>& alternatives, double confident) {
   const model::DirectedCorridor& c = topology.corridor(estimate.corridor);
@@ -176,6 +206,7 @@ Registration register_localize(CLI::App& app, const Context& context) {
         sub.add_flag("--skip-bad-lines", o.skip_bad_lines, "skip malformed drive lines (counted) instead of failing");
         sub.add_option("--confident", o.confident, "confidence at which the robot counts as localized (0..1)")
             ->check(CLI::Range(0.0, 1.0));
+        add_engine_option(sub, o.engine);
       },
       run_localize);
 }

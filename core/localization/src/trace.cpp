@@ -16,11 +16,12 @@ std::string csv_field(const std::string& text) {
 }
 }  // namespace
 
-Trace localize_drive(const model::Topology& topology, const drives::Drive& drive, const LocalizerOptions& options,
-                     std::size_t every, const std::function<void(std::size_t)>& progress) {
+namespace {
+template <typename Localizer>
+Trace run_drive(Localizer& localizer, double confident, const drives::Drive& drive, std::size_t every,
+                const std::function<void(std::size_t)>& progress) {
   if (every == 0) throw ContractError("localize_drive: every must be at least 1");
   if (drive.samples.empty()) throw ContractError("localize_drive: the drive has no samples");
-  RouteLocalizer localizer(topology, options);
   Trace trace;
   double odometer = 0.0;
   for (std::size_t i = 0; i < drive.samples.size(); ++i) {
@@ -30,7 +31,7 @@ Trace localize_drive(const model::Topology& topology, const drives::Drive& drive
     const bool keep = i % every == 0;
     if (!keep && trace.first_localized) continue;
     TraceRow row{i, sample.t, odometer, localizer.estimate(), false};
-    row.localized = row.estimate && row.estimate->confidence >= options.confident;
+    row.localized = row.estimate && row.estimate->confidence >= confident;
     if (!keep && !row.localized) continue;
     if (row.localized && !trace.first_localized) trace.first_localized = trace.rows.size();
     trace.rows.push_back(std::move(row));
@@ -43,6 +44,27 @@ Trace localize_drive(const model::Topology& topology, const drives::Drive& drive
   trace.seconds = drive.samples.back().t - drive.samples.front().t;
   trace.driven_m = odometer;
   return trace;
+}
+}  // namespace
+
+Trace localize_drive(const model::Topology& topology, const drives::Drive& drive, const LocalizerOptions& options,
+                     std::size_t every, const std::function<void(std::size_t)>& progress) {
+  if (drive.samples.empty()) throw ContractError("localize_drive: the drive has no samples");
+  RouteLocalizer localizer(topology, options);
+  return run_drive(localizer, options.confident, drive, every, progress);
+}
+
+Trace localize_drive(const model::Topology& topology, const drives::Drive& drive, const ShapeOptions& options,
+                     std::size_t every, const std::function<void(std::size_t)>& progress) {
+  if (drive.samples.empty()) throw ContractError("localize_drive: the drive has no samples");
+  ShapeLocalizer localizer(topology, options);
+  return run_drive(localizer, options.confident, drive, every, progress);
+}
+
+std::optional<Engine> parse_engine(const std::string& text) {
+  if (text == "routeloc") return Engine::routeloc;
+  if (text == "shape") return Engine::shape;
+  return std::nullopt;
 }
 
 std::string trace_csv(const model::Topology& topology, const Trace& trace) {

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "routegraph/localization/localizer.hpp"
+#include "routegraph/localization/shape_localizer.hpp"
 #include "routegraph/localization/view.hpp"
 #include "routegraph/simulation/simulate.hpp"
 
@@ -26,9 +27,9 @@ struct Result {
   double confident_wrong = 0.0;    // share of all samples: confident, more than 3 m off
 };
 
-Result localize(const model::Topology& graph, const simulation::SimulatedDrive& sim,
-                const localization::LocalizerOptions& options = {}) {
-  localization::RouteLocalizer localizer(graph, options);
+template <typename Localizer, typename Options>
+Result localize_with(const model::Topology& graph, const simulation::SimulatedDrive& sim, const Options& options) {
+  Localizer localizer(graph, options);
   const std::size_t n = sim.drive.samples.size();
   std::vector<char> right(n, 0), wrong(n, 0);
   std::vector<double> along(n, 0.0);
@@ -58,6 +59,18 @@ Result localize(const model::Topology& graph, const simulation::SimulatedDrive& 
     }
   }
   return r;
+}
+
+Result localize(const model::Topology& graph, const simulation::SimulatedDrive& sim,
+                const localization::LocalizerOptions& options = {}) {
+  return localize_with<localization::RouteLocalizer>(graph, sim, options);
+}
+
+// The path-shape engine (shape_localizer.hpp) on the same hazards.
+Result localize_by_shape(const model::Topology& graph, const simulation::SimulatedDrive& sim, std::uint64_t seed) {
+  localization::ShapeOptions options;
+  options.seed = seed;
+  return localize_with<localization::ShapeLocalizer>(graph, sim, options);
 }
 
 void node(model::Graph& g, const std::string& id, double x, double y) { g.nodes.push_back({id, {}, {x, y}, {}}); }
@@ -262,13 +275,17 @@ TEST(IndependentGraphs, AHallCrossedOnADiagonal) {
 }
 
 // Outdoors: 6 m wide paths that bend by 60-90 degrees over 20-30 m, and a fifth of the side
-// readings without return, mostly on one side. NOT HANDLED YET (issue 11): the generalizer
+// readings without return, mostly on one side. NOT HANDLED by corner matching (issue 11; the
+// path-shape engine handles it: ShapeEngine.AGentlyCurvingOutdoorPathWithOneSidedReturns): the generalizer
 // reports a 90 degree curve of radius 20 m as two or three corners in the middle of a corridor,
 // where the graph has no junction; the robot then never localizes here (it is not confident
 // while wrong either). Splitting curved corridors where the generalizer would see corners
 // (ViewOptions::split_bends) made it confident but wrong 17-23 % of the time. Kept, disabled,
 // as the acceptance test for that hazard.
-TEST(IndependentGraphs, DISABLED_AGentlyCurvingOutdoorPathWithOneSidedReturns) {
+namespace {
+// A campus loop: 6 m wide straight paths joined by curves of radius 20 m, a path across it
+// that bends gently, and a dead end.
+model::Graph curving_campus() {
   model::Graph g;
   const auto arc = [](model::Vec2 centre, double radius, double from_deg, double to_deg) {
     std::vector<model::Vec2> line;
@@ -289,19 +306,79 @@ TEST(IndependentGraphs, DISABLED_AGentlyCurvingOutdoorPathWithOneSidedReturns) {
   corridor(g, "e", "h", 6.0), corridor(g, "h", "f", 6.0), corridor(g, "f", "a", 6.0);
   corridor(g, "g", "h", 4.0, {{40, 0}, {47, 30}, {40, 60}, {40, 90}});
   corridor(g, "d", "i", 4.0);
+  return g;
+}
+
+// A fifth of the side readings without return, mostly on one side.
+simulation::SimulatedDrive outdoor_drive(const model::Topology& topology, std::uint64_t seed) {
+  auto sim = drive_on(topology, 1500.0, seed);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (auto& s : sim.drive.samples) {
+    if (u(rng) < 0.16) s.left.reset();
+    if (u(rng) < 0.04) s.right.reset();
+  }
+  return sim;
+}
+}  // namespace
+
+TEST(IndependentGraphs, DISABLED_AGentlyCurvingOutdoorPathWithOneSidedReturns) {
+  const model::Graph g = curving_campus();
   const model::Topology topology(g);
   for (std::uint64_t seed : {1, 2, 3}) {
-    auto sim = drive_on(topology, 1500.0, seed);
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    for (auto& s : sim.drive.samples) {
-      if (u(rng) < 0.16) s.left.reset();
-      if (u(rng) < 0.04) s.right.reset();
-    }
-    const Result r = localize(topology, sim);
+    const Result r = localize(topology, outdoor_drive(topology, seed));
     EXPECT_GE(r.localized_at_m, 0.0) << "seed " << seed;
     EXPECT_LE(r.localized_at_m, r.driven_m / 2) << "seed " << seed;
     EXPECT_GE(r.right_after, 0.9) << "seed " << seed;
+    EXPECT_LE(r.confident_wrong, 0.05) << "seed " << seed;
+  }
+}
+
+// The path-shape engine needs no corner of the drive to be a junction of the graph: door
+// spurs, pillar bubbles, knots and curves are geometry its particles follow.
+TEST(ShapeEngine, DoorSpursEveryThreeMetres) {
+  const model::Graph clean = floor_plan();
+  const model::Topology truth(clean), user(with_door_spurs(clean, 3.0, 1.5));
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const auto sim = drive_on(truth, 600.0, seed);
+    const Result r = localize_by_shape(user, sim, seed);
+    EXPECT_GE(r.localized_at_m, 0.0) << "seed " << seed;
+    EXPECT_LE(r.localized_at_m, r.driven_m / 2) << "seed " << seed;
+    EXPECT_GE(r.right_after, 0.9) << "seed " << seed;
+    EXPECT_LE(r.confident_wrong, 0.05) << "seed " << seed;
+  }
+}
+
+TEST(ShapeEngine, JunctionKnotsOfShortCorridors) {
+  const model::Graph clean = floor_plan();
+  const model::Topology truth(clean), user(with_knots(clean));
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const Result r = localize_by_shape(user, drive_on(truth, 600.0, seed), seed);
+    EXPECT_GE(r.localized_at_m, 0.0) << "seed " << seed;
+    EXPECT_GE(r.right_after, 0.9) << "seed " << seed;
+    EXPECT_LE(r.confident_wrong, 0.05) << "seed " << seed;
+  }
+}
+
+TEST(ShapeEngine, AGentlyCurvingOutdoorPathWithOneSidedReturns) {
+  const model::Topology topology(curving_campus());
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const Result r = localize_by_shape(topology, outdoor_drive(topology, seed), seed);
+    EXPECT_GE(r.localized_at_m, 0.0) << "seed " << seed;
+    EXPECT_LE(r.localized_at_m, r.driven_m / 2) << "seed " << seed;
+    EXPECT_GE(r.right_after, 0.9) << "seed " << seed;
+    EXPECT_LE(r.confident_wrong, 0.05) << "seed " << seed;
+  }
+}
+
+// Driving the curving campus, localized on the office floor: nothing there explains the drive,
+// so the engine must never be confident. NOT HANDLED YET (issue 11): 17-23 % confident but
+// wrong, because at every moment some particles match the last metres somewhere. Kept,
+// disabled, as the acceptance test for "the graph does not explain the drive".
+TEST(ShapeEngine, DISABLED_IsNotConfidentOnAGraphOfAnotherBuilding) {
+  const model::Topology campus(curving_campus()), office(floor_plan());
+  for (std::uint64_t seed : {1, 2}) {
+    const Result r = localize_by_shape(office, outdoor_drive(campus, seed), seed);
     EXPECT_LE(r.confident_wrong, 0.05) << "seed " << seed;
   }
 }

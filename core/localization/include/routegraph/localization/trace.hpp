@@ -9,6 +9,7 @@
 
 #include "routegraph/drives/drive.hpp"
 #include "routegraph/localization/localizer.hpp"
+#include "routegraph/localization/shape_localizer.hpp"
 
 namespace routegraph::localization {
 
@@ -35,6 +36,16 @@ struct Trace {
 /// ContractError for every == 0 or an empty drive.
 Trace localize_drive(const model::Topology& topology, const drives::Drive& drive, const LocalizerOptions& options,
                      std::size_t every = 1, const std::function<void(std::size_t)>& progress = {});
+
+/// The same with the path-shape engine (shape_localizer.hpp); `localized` is confidence >=
+/// options.confident. The generalizer runs beside it for the trace's corners.
+Trace localize_drive(const model::Topology& topology, const drives::Drive& drive, const ShapeOptions& options,
+                     std::size_t every = 1, const std::function<void(std::size_t)>& progress = {});
+
+/// Which engine `localize` and `check` run: RouteLoc's corner matching (the paper) or the
+/// path-shape particle filter. "routeloc" / "shape"; parse_engine: nullopt for other text.
+enum class Engine { routeloc, shape };
+std::optional<Engine> parse_engine(const std::string& text);
 
 /// The trace as CSV: header `t,x,y,corridor_from,corridor_to,offset,confidence`; x, y in metres
 /// in the graph's local frame (empty while there is no estimate); corridor_from/corridor_to
