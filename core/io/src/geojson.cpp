@@ -1,11 +1,15 @@
 // Graph GeoJSON (RFC 7946, WGS84 lon/lat; docs/format.md "Graph GeoJSON").
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <array>
+#include <string_view>
 #include <unordered_map>
+#include <vector>
 
 #include "routegraph/error.hpp"
 #include "routegraph/geo/local_frame.hpp"
 #include "routegraph/io/formats.hpp"
+#include "json_stream.hpp"
 #include "text.hpp"
 
 namespace routegraph::io {
@@ -21,13 +25,25 @@ constexpr double kEndTolerance = 1e-3;
 constexpr double kDegreesScale = 1e9;
 
 
+/// Reads graph GeoJSON in one streaming pass (json_stream.hpp): each feature is built alone as
+/// a small JSON tree, converted by read_feature() and dropped, so the whole document is never
+/// held as a tree. Positions stay in degrees (x = lon, y = lat) until the end, when the origin
+/// is known (it may follow the features, or be the first node's position) and place() converts
+/// them to the local frame.
+///
+/// Errors keep the order of a reader that checks the whole tree in turn: syntax anywhere first,
+/// then the top level, then every feature's kind and geometry type, then the implicit origin,
+/// then nodes, then corridors; within a stage the first feature in file order.
 class GeojsonReader {
  public:
   GeojsonReader(std::string_view text, const std::string& source) : text_(text), source_(source) {}
 
   model::Graph read() {
     if (detail::is_blank(text_)) throw InputError(source_, 1, "", "empty file, expected a GeoJSON FeatureCollection");
-    const Json root = parse();
+    detail::JsonStreamResult stream = detail::stream_json_array(
+        text_, "features", [&](Json& feature, std::size_t index) { read_feature(feature, index); });
+    if (stream.syntax_error) throw syntax_error(*stream.syntax_error);
+    const Json& root = stream.rest;
     if (!root.is_object() || root.value("type", Json()) != "FeatureCollection")
       throw InputError(source_, std::nullopt, "top level",
                        "not a GeoJSON FeatureCollection (expected an object with \"type\": \"FeatureCollection\")");
@@ -37,40 +53,73 @@ class GeojsonReader {
       graph.name = it->get<std::string>();
     }
     if (auto it = root.find("origin"); it != root.end()) graph.origin = read_origin(*it);
-    auto features = root.find("features");
-    if (features == root.end() || !features->is_array())
-      throw InputError(source_, std::nullopt, "top level", "missing \"features\" array");
+    if (!stream.array_streamed) throw InputError(source_, std::nullopt, "top level", "missing \"features\" array");
 
-    std::vector<std::size_t> node_features, corridor_features;
-    for (std::size_t i = 0; i < features->size(); ++i) {
-      const std::string kind = feature_kind((*features)[i], i);
-      (kind == "node" ? node_features : corridor_features).push_back(i);
+    if (errors_[kKindStage]) throw *errors_[kKindStage];
+    if (!graph.origin) {
+      const std::optional<InputError>& first_position = seen_node_ ? errors_[kFirstNodeStage] : errors_[kFirstCorridorStage];
+      if (first_position) throw *first_position;
+      if (seen_node_ || seen_corridor_) graph.origin = model::GeoOrigin{first_position_.lat, first_position_.lon, 0.0};
     }
-    if (!graph.origin) graph.origin = origin_from_first_position(*features, node_features, corridor_features);
     if (!graph.origin) return graph;  // no features at all: nothing to place
+    for (std::size_t stage = kNodeStage; stage < errors_.size(); ++stage)
+      if (errors_[stage]) throw *errors_[stage];
     graph.georeferenced = true;
-    frame_.emplace(*graph.origin);
-
-    for (std::size_t i : node_features) graph.nodes.push_back(read_node((*features)[i], i));
-    std::unordered_map<std::string, const model::Node*> nodes_by_id;
-    for (const auto& node : graph.nodes) nodes_by_id.emplace(node.id, &node);  // first wins, like Topology
-    for (std::size_t i : corridor_features) graph.corridors.push_back(read_corridor((*features)[i], i, nodes_by_id));
+    place(graph);
     return graph;
   }
 
  private:
-  Json parse() const {
+  /// Error stages, in the order reported (see the class comment).
+  enum Stage : std::size_t { kKindStage, kFirstNodeStage, kFirstCorridorStage, kNodeStage, kCorridorStage, kStages };
+
+  InputError syntax_error(const detail::JsonSyntaxError& error) const {
+    const auto position = detail::position_of(text_, error.byte > 0 ? error.byte - 1 : 0);
+    std::string detail = error.message;
+    // nlohmann prefixes "[json.exception...] parse error at line L, column C: "; keep the rest.
+    if (auto column = detail.find("column "); column != std::string::npos)
+      if (auto colon = detail.find(": ", column); colon != std::string::npos) detail = detail.substr(colon + 2);
+    return InputError(source_, position.line, "", "column " + std::to_string(position.column) + ": invalid JSON: " + detail);
+  }
+
+  /// Runs one check of a feature; its first InputError of a stage is kept for read() to report.
+  template <typename Check>
+  void record(Stage stage, Check&& check) {
     try {
-      return Json::parse(text_.begin(), text_.end());
-    } catch (const Json::parse_error& error) {
-      const auto position = detail::position_of(text_, error.byte > 0 ? error.byte - 1 : 0);
-      std::string detail = error.what();
-      // nlohmann prefixes "[json.exception...] parse error at line L, column C: "; keep the rest.
-      if (auto column = detail.find("column "); column != std::string::npos)
-        if (auto colon = detail.find(": ", column); colon != std::string::npos) detail = detail.substr(colon + 2);
-      throw InputError(source_, position.line, "",
-                       "column " + std::to_string(position.column) + ": invalid JSON: " + detail);
+      check();
+    } catch (InputError& error) {
+      if (!errors_[stage]) errors_[stage] = std::move(error);
     }
+  }
+
+  /// One element of "features": kind and geometry type checked, then converted into nodes_ or
+  /// corridors_ (positions in degrees). Failures are recorded by stage, not thrown.
+  void read_feature(Json& feature, std::size_t index) {
+    if (index == 0) reset();  // a repeated "features" key: the last array counts
+    std::string kind;
+    record(kKindStage, [&] { kind = feature_kind(feature, index); });
+    if (kind.empty() || errors_[kKindStage]) return;  // the kind stage fails anyway: stop converting
+    if (kind == "node") {
+      if (!seen_node_) record(kFirstNodeStage, [&] { first_position_ = position(coordinates(feature), index, feature); });
+      seen_node_ = true;
+      record(kNodeStage, [&] { nodes_.push_back(read_node(feature, index)); });
+    } else {
+      if (!seen_corridor_ && !seen_node_)
+        record(kFirstCorridorStage, [&] {
+          const Json& line = coordinates(feature);
+          if (!line.is_array() || line.empty()) fail(index, feature, "empty LineString");
+          first_position_ = position(line[0], index, feature);
+        });
+      seen_corridor_ = true;
+      record(kCorridorStage, [&] { corridors_.push_back(read_corridor(feature, index)); });
+    }
+  }
+
+  void reset() {
+    nodes_.clear();
+    corridors_.clear();
+    errors_ = {};
+    seen_node_ = seen_corridor_ = false;
   }
 
   [[noreturn]] void fail(std::size_t index, const Json& feature, const std::string& message) const {
@@ -137,26 +186,13 @@ class GeojsonReader {
 
   const Json& coordinates(const Json& feature) const { return feature.at("geometry").at("coordinates"); }
 
-  std::optional<model::GeoOrigin> origin_from_first_position(const Json& features, const std::vector<std::size_t>& nodes,
-                                                             const std::vector<std::size_t>& corridors) const {
-    geo::GeoPoint first;
-    if (!nodes.empty()) {
-      first = position(coordinates(features[nodes.front()]), nodes.front(), features[nodes.front()]);
-    } else if (!corridors.empty()) {
-      const Json& line = coordinates(features[corridors.front()]);
-      if (!line.is_array() || line.empty()) fail(corridors.front(), features[corridors.front()], "empty LineString");
-      first = position(line[0], corridors.front(), features[corridors.front()]);
-    } else {
-      return std::nullopt;
-    }
-    return model::GeoOrigin{first.lat, first.lon, 0.0};
-  }
-
-  model::Vec2 local(const Json& value, std::size_t index, const Json& feature) const {
+  /// A checked position in degrees, x = lon, y = lat: place() turns it into local metres.
+  model::Vec2 degrees(const Json& value, std::size_t index, const Json& feature) const {
     const geo::GeoPoint p = position(value, index, feature);
-    return frame_->to_local_xy(p.lat, p.lon);
+    return {p.lon, p.lat};
   }
 
+  /// A required string property (a copy: fail() names the feature by its "id").
   std::string required_string(const Json& feature, std::size_t index, const char* key) const {
     const Json& props = feature.at("properties");
     auto it = props.find(key);
@@ -166,27 +202,29 @@ class GeojsonReader {
   }
 
   /// An optional property; null counts as absent. `check` names the JSON type wanted.
-  const Json* optional(const Json& feature, std::size_t index, const char* key, bool (Json::*check)() const noexcept,
-                       const char* wanted) const {
-    const Json& props = feature.at("properties");
+  Json* optional(Json& feature, std::size_t index, const char* key, bool (Json::*check)() const noexcept,
+                 const char* wanted) const {
+    Json& props = feature.at("properties");
     auto it = props.find(key);
     if (it == props.end() || it->is_null()) return nullptr;
     if (!((*it).*check)()) fail(index, feature, std::string("property \"") + key + "\" must be " + wanted);
     return &*it;
   }
 
-  model::Node read_node(const Json& feature, std::size_t index) const {
+  /// A node feature; its position in degrees (x = lon, y = lat).
+  model::Node read_node(Json& feature, std::size_t index) const {
     model::Node node;
     node.id = required_string(feature, index, "id");
-    if (const Json* name = optional(feature, index, "name", &Json::is_string, "a string")) node.name = name->get<std::string>();
+    if (Json* name = optional(feature, index, "name", &Json::is_string, "a string")) node.name = std::move(name->get_ref<std::string&>());
     if (const Json* level = optional(feature, index, "level", &Json::is_primitive, "a string or number"))
       node.level = level->is_string() ? level->get<std::string>() : level->dump();  // "level": 1 means "1"
-    node.position = local(coordinates(feature), index, feature);
+    node.position = degrees(coordinates(feature), index, feature);
     return node;
   }
 
-  model::Corridor read_corridor(const Json& feature, std::size_t index,
-                                const std::unordered_map<std::string, const model::Node*>& nodes_by_id) const {
+  /// A corridor feature; its geometry in degrees (x = lon, y = lat), ends not yet matched
+  /// against the nodes (place_corridor()).
+  model::Corridor read_corridor(Json& feature, std::size_t index) const {
     model::Corridor corridor;
     corridor.id = required_string(feature, index, "id");
     corridor.from = required_string(feature, index, "from");
@@ -195,38 +233,61 @@ class GeojsonReader {
     if (const Json* length = optional(feature, index, "length", &Json::is_number, "a number"))
       corridor.measured_length = length->get<double>();
     if (const Json* oneway = optional(feature, index, "oneway", &Json::is_boolean, "true or false")) corridor.oneway = oneway->get<bool>();
-    if (const Json* name = optional(feature, index, "name", &Json::is_string, "a string")) corridor.name = name->get<std::string>();
-    if (const Json* sources = optional(feature, index, "sources", &Json::is_array, "an array of strings")) {
-      for (const Json& source : *sources) {
+    if (Json* name = optional(feature, index, "name", &Json::is_string, "a string")) corridor.name = std::move(name->get_ref<std::string&>());
+    if (Json* sources = optional(feature, index, "sources", &Json::is_array, "an array of strings")) {
+      for (Json& source : *sources) {
         if (!source.is_string()) fail(index, feature, "property \"sources\" must be an array of strings");
-        corridor.provenance.push_back(source.get<std::string>());
+        corridor.provenance.push_back(std::move(source.get_ref<std::string&>()));
       }
     }
     const Json& line = coordinates(feature);
     if (!line.is_array() || line.size() < 2) fail(index, feature, "a LineString needs at least 2 positions");
-    std::vector<model::Vec2> points;
-    for (const Json& value : line) points.push_back(local(value, index, feature));
+    corridor.geometry.reserve(line.size());
+    for (const Json& value : line) corridor.geometry.push_back(degrees(value, index, feature));
+    return corridor;
+  }
 
+  /// Moves the converted features into `graph`, from degrees to its local frame.
+  void place(model::Graph& graph) {
+    const geo::LocalFrame frame(*graph.origin);
+    for (auto& node : nodes_) node.position = frame.to_local_xy(node.position.y(), node.position.x());
+    graph.nodes = std::move(nodes_);
+    std::unordered_map<std::string_view, const model::Node*> nodes_by_id;
+    nodes_by_id.reserve(graph.nodes.size());
+    for (const auto& node : graph.nodes) nodes_by_id.emplace(node.id, &node);  // first wins, like Topology
+    for (auto& corridor : corridors_) place_corridor(frame, corridor, nodes_by_id);
+    graph.corridors = std::move(corridors_);
+  }
+
+  static void place_corridor(const geo::LocalFrame& frame, model::Corridor& corridor,
+                             const std::unordered_map<std::string_view, const model::Node*>& nodes_by_id) {
+    for (auto& point : corridor.geometry) point = frame.to_local_xy(point.y(), point.x());
     auto node_position = [&](const std::string& id) -> const model::Vec2* {
       auto it = nodes_by_id.find(id);
       return it == nodes_by_id.end() ? nullptr : &it->second->position;
     };
+    auto& points = corridor.geometry;
     const model::Vec2* from = node_position(corridor.from);
     const model::Vec2* to = node_position(corridor.to);
     const bool starts_at_from = from && (points.front() - *from).norm() <= kEndTolerance;
     const bool ends_at_to = to && (points.back() - *to).norm() <= kEndTolerance;
-    if (points.size() == 2 && starts_at_from && ends_at_to) return corridor;  // the straight segment
+    if (points.size() == 2 && starts_at_from && ends_at_to) {  // the straight segment
+      points = {};
+      return;
+    }
     // Snap ends that lie on their nodes, so that rounding is not mistaken for a defect; keep
     // ends that do not, so that validation can report them.
     if (starts_at_from) points.front() = *from;
     if (ends_at_to) points.back() = *to;
-    corridor.geometry = std::move(points);
-    return corridor;
   }
 
   std::string_view text_;
   const std::string& source_;
-  std::optional<geo::LocalFrame> frame_;
+  std::vector<model::Node> nodes_;          ///< node features in file order, positions in degrees
+  std::vector<model::Corridor> corridors_;  ///< corridor features in file order, geometry in degrees
+  std::array<std::optional<InputError>, kStages> errors_;
+  bool seen_node_ = false, seen_corridor_ = false;
+  geo::GeoPoint first_position_;  ///< of the first node, else of the first corridor: the implicit origin
 };
 
 double require_finite(double value, const std::string& what) {

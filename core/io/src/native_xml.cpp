@@ -9,6 +9,7 @@
 #include "routegraph/error.hpp"
 #include "routegraph/geo/local_frame.hpp"
 #include "routegraph/io/formats.hpp"
+#include "native_fast.hpp"
 #include "text.hpp"
 
 namespace routegraph::io {
@@ -320,6 +321,14 @@ void write_corridor(std::string& out, const model::Corridor& corridor) {
 }  // namespace
 
 model::Graph parse_native(std::string_view text, const std::string& source) {
+  // Most files are in the subset the one-pass reader knows; anything else (and every error)
+  // goes through tinyxml2 (docs/performance.md).
+  if (!detail::is_blank(text) && !detail::first_nul_line(text))
+    if (auto graph = detail::parse_native_fast(text)) return std::move(*graph);
+  return NativeReader(source).read(text);
+}
+
+model::Graph detail::parse_native_full(std::string_view text, const std::string& source) {
   return NativeReader(source).read(text);
 }
 

@@ -147,6 +147,57 @@ TEST(GeoJson, WritingWithoutOriginIsAContractError) {
   }
 }
 
+// The reader streams (json_stream.hpp): the top-level members may come in any order, the
+// origin after the features included.
+TEST(GeoJson, OriginAfterTheFeaturesFixesTheFrameToo) {
+  const std::string features = R"([{"type":"Feature","properties":{"kind":"node","id":"a"},"geometry":{"type":"Point","coordinates":[20.001,10]}}])";
+  const model::Graph before = parse_geojson(R"({"type":"FeatureCollection","origin":{"lat":10,"lon":20},"features":)" + features + "}", "a.geojson");
+  const model::Graph after = parse_geojson(R"({"features":)" + features + R"(,"origin":{"lat":10,"lon":20},"type":"FeatureCollection"})", "b.geojson");
+  ASSERT_TRUE(after.origin);
+  EXPECT_EQ(after.origin->lat, 10.0);
+  ASSERT_EQ(after.nodes.size(), 1u);
+  EXPECT_EQ(after.nodes[0].position, before.nodes[0].position);
+  EXPECT_GT(after.nodes[0].position.x(), 100.0);
+}
+
+TEST(GeoJson, StringsAndNumbersDecodeLikeNlohmann) {
+  // \u escapes (a surrogate pair too), raw UTF-8, integers, a float and an integer beyond 64 bits.
+  const std::string text = R"({"type":"FeatureCollection","features":[
+    {"type":"Feature","properties":{"kind":"node","id":"caf\u00e9 \ud83d\ude00 \"q\"\n","name":"Ä","level":1},"geometry":{"type":"Point","coordinates":[1,2]}},
+    {"type":"Feature","properties":{"kind":"node","id":"b","level":-2.5},"geometry":{"type":"Point","coordinates":[1.0e0,2]}},
+    {"type":"Feature","properties":{"kind":"node","id":"c","level":123456789012345678901234},"geometry":{"type":"Point","coordinates":[1,2]}}]})";
+  const model::Graph graph = parse_geojson(text, "s.geojson");
+  ASSERT_EQ(graph.nodes.size(), 3u);
+  EXPECT_EQ(graph.nodes[0].id, "caf\xc3\xa9 \xf0\x9f\x98\x80 \"q\"\n");
+  EXPECT_EQ(graph.nodes[0].name, "\xc3\x84");
+  EXPECT_EQ(graph.nodes[0].level, "1");
+  EXPECT_EQ(graph.nodes[1].level, "-2.5");
+  EXPECT_EQ(graph.nodes[2].level, nlohmann::json::parse("123456789012345678901234").dump());
+  EXPECT_EQ(graph.nodes[1].position, graph.nodes[0].position);
+}
+
+// Errors keep the order of a reader that checks the whole tree stage by stage: a syntax error
+// anywhere first, then every feature's kind, then nodes, then corridors.
+TEST(GeoJson, ErrorsComeInTheOrderOfTheWholeTreeReader) {
+  const std::string bad_node = R"({"type":"Feature","properties":{"kind":"node"},"geometry":{"type":"Point","coordinates":[0,0]}})";
+  const std::string bad_kind = R"({"type":"Feature","properties":{"kind":"room","id":"r"},"geometry":null})";
+  const std::string bad_corridor = R"({"type":"Feature","properties":{"kind":"corridor","id":"c","to":"a"},"geometry":{"type":"LineString","coordinates":[[0,0],[1,1]]}})";
+  const auto error_of = [](const std::string& text) {
+    try {
+      parse_geojson(text, "o.geojson");
+    } catch (const InputError& error) {
+      return std::string(error.what());
+    }
+    return std::string("no error");
+  };
+  const std::string head = R"({"type":"FeatureCollection","origin":{"lat":0,"lon":0},"features":[)";
+  EXPECT_NE(error_of(head + bad_node + "," + bad_kind + "]}").find("feature #2 (id 'r'): unknown kind"), std::string::npos);
+  EXPECT_NE(error_of(head + bad_corridor + "," + bad_node + "]}").find("feature #2: missing property \"id\""), std::string::npos);
+  EXPECT_NE(error_of(head + bad_node + "]\n,}").find("o.geojson:2: column 2: invalid JSON"), std::string::npos);
+  EXPECT_NE(error_of(R"({"features":[)" + bad_node + R"(],"type":"Feature"})").find("not a GeoJSON FeatureCollection"),
+            std::string::npos);
+}
+
 struct BadGeojson {
   const char* name;
   std::string text;
