@@ -4,6 +4,7 @@
 #include <CGAL/Bbox_2.h>
 #include <CGAL/Box_intersection_d/Box_with_info_d.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
 
@@ -16,16 +17,20 @@
 namespace routegraph::geometry {
 namespace {
 
-using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
-using Point = Kernel::Point_2;
-using Segment = Kernel::Segment_2;
+// Segments are kept and tested in the inexact-constructions kernel: its predicates
+// (do_intersect, collinear, equality) are exact, filtered with interval arithmetic, and need no
+// heap per point. Only a crossing point that is not a shared vertex is constructed exactly.
+using Fast = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Exact = CGAL::Exact_predicates_exact_constructions_kernel;
+using Point = Fast::Point_2;
+using Segment = Fast::Segment_2;
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
 
 // One non-degenerate segment of an input polyline.
 struct SegmentRef {
   std::size_t polyline = 0;  // index into the input vector
   std::size_t vertex = 0;    // the segment runs from points[vertex] to points[vertex + 1]
-  Segment exact;
+  Segment segment;
 };
 
 bool finite(const model::Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
@@ -35,7 +40,11 @@ bool near_end(const TaggedPolyline& line, const model::Vec2& p, double tolerance
   return (p - line.points.front()).norm() <= tolerance || (p - line.points.back()).norm() <= tolerance;
 }
 
-model::Vec2 to_vec(const Point& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
+model::Vec2 to_vec(const Point& p) { return {p.x(), p.y()}; }
+model::Vec2 to_vec(const Exact::Point_2& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
+Exact::Segment_2 to_exact(const Segment& s) {
+  return {Exact::Point_2(s.source().x(), s.source().y()), Exact::Point_2(s.target().x(), s.target().y())};
+}
 
 // Shortcut for the common case of two segments sharing a vertex (every pair of corridors at
 // a node, consecutive segments along a line): unless they run along each other from there,
@@ -57,22 +66,27 @@ bool shared_vertex_only(const Segment& a, const Segment& b, Point& shared) {
 }
 
 // The meeting point of two segments that intersect: the point itself, or the midpoint of a
-// collinear overlap (an overlap is one meeting, wherever it is).
+// collinear overlap (an overlap is one meeting, wherever it is), constructed exactly and then
+// rounded to doubles.
 std::optional<model::Vec2> meeting_point(const Segment& a, const Segment& b) {
   Point shared;
   if (shared_vertex_only(a, b, shared)) return to_vec(shared);
-  const auto result = CGAL::intersection(a, b);
+  const auto result = CGAL::intersection(to_exact(a), to_exact(b));
   if (!result) return std::nullopt;
-  if (const Point* p = boost::get<Point>(&*result)) return to_vec(*p);
-  if (const Segment* s = boost::get<Segment>(&*result)) return to_vec(CGAL::midpoint(s->source(), s->target()));
+  if (const auto* p = boost::get<Exact::Point_2>(&*result)) return to_vec(*p);
+  if (const auto* s = boost::get<Exact::Segment_2>(&*result)) return to_vec(CGAL::midpoint(s->source(), s->target()));
   return std::nullopt;
 }
 
 }  // namespace
 
 std::vector<Crossing> intersect(const std::vector<TaggedPolyline>& polylines, const IntersectOptions& options) {
+  std::size_t most = 0;
+  for (const auto& line : polylines) most += line.points.empty() ? 0 : line.points.size() - 1;
   std::vector<SegmentRef> segments;
   std::vector<Box> boxes;
+  segments.reserve(most);
+  boxes.reserve(most);
   for (std::size_t l = 0; l < polylines.size(); ++l) {
     const auto& points = polylines[l].points;
     for (std::size_t k = 0; k + 1 < points.size(); ++k) {
@@ -93,8 +107,8 @@ std::vector<Crossing> intersect(const std::vector<TaggedPolyline>& polylines, co
     const TaggedPolyline& line_a = polylines[a.polyline];
     const TaggedPolyline& line_b = polylines[b.polyline];
     if (line_a.tag == line_b.tag) return;  // same polyline (or same caller tag)
-    if (!CGAL::do_intersect(a.exact, b.exact)) return;  // exact, filtered predicate
-    const auto point = meeting_point(a.exact, b.exact);
+    if (!CGAL::do_intersect(a.segment, b.segment)) return;  // exact, filtered predicate
+    const auto point = meeting_point(a.segment, b.segment);
     if (!point) return;
     const double tolerance = options.endpoint_tolerance_m;
     if (near_end(line_a, *point, tolerance) && near_end(line_b, *point, tolerance)) return;  // common node
