@@ -41,35 +41,28 @@ class SignatureCells {
     entries_.reserve(junctions);
     for (JunctionIndex j = 0; j < junctions; ++j) entries_.push_back({cell_of(topology.junction(j)), j});
     std::sort(entries_.begin(), entries_.end());
+    range_of_.resize(junctions);
     for (std::size_t i = 0; i < entries_.size();) {
       std::size_t end = i;
       while (end < entries_.size() && entries_[end].cell == entries_[i].cell) ++end;
+      for (std::size_t k = i; k < end; ++k) range_of_[entries_[k].junction] = static_cast<std::uint32_t>(ranges_.size());
       ranges_.push_back({entries_[i].cell, i, end, 0});
       i = end;
+    }
+    // The neighbouring cells depend on the cell only: found once per cell, not per junction.
+    neighbour_offsets_.reserve(ranges_.size() + 1);
+    neighbour_offsets_.push_back(0);
+    for (const Range& range : ranges_) {
+      find_neighbour_ranges(range.cell);
+      neighbour_offsets_.push_back(static_cast<std::uint32_t>(neighbours_.size()));
     }
   }
 
   /// Calls f(range) for the junction's own cell and each neighbouring one (each once).
   template <typename F>
-  void for_each_neighbour_cell(const model::Junction& junction, F&& f) const {
-    const Cell cell = cell_of(junction);
-    std::array<Cell, 9> cells;
-    std::size_t used = 0;
-    if (cell.angle == kSpecial || cell.length == kSpecial) {
-      cells[used++] = cell;  // not finite / not positive: only exact partners can match
-    } else {
-      for (std::int64_t da = -1; da <= 1; ++da)
-        for (std::int64_t dl = -1; dl <= 1; ++dl) {
-          const Cell c{((cell.angle + da) % angle_cells_ + angle_cells_) % angle_cells_,
-                       single_length_cell_ ? cell.length : cell.length + dl};
-          if (std::find(cells.begin(), cells.begin() + used, c) == cells.begin() + used) cells[used++] = c;
-        }
-    }
-    for (std::size_t i = 0; i < used; ++i) {
-      auto it = std::lower_bound(ranges_.begin(), ranges_.end(), cells[i],
-                                 [](const Range& r, const Cell& k) { return r.cell < k; });
-      if (it != ranges_.end() && it->cell == cells[i]) f(*it);
-    }
+  void for_each_neighbour_cell(JunctionIndex j, F&& f) const {
+    const std::uint32_t r = range_of_[j];
+    for (std::uint32_t k = neighbour_offsets_[r]; k < neighbour_offsets_[r + 1]; ++k) f(ranges_[neighbours_[k]]);
   }
   JunctionIndex member(std::size_t position) const { return entries_[position].junction; }
   /// Calls f(range) for every non-empty cell, in cell order.
@@ -103,6 +96,27 @@ class SignatureCells {
     auto operator<=>(const Entry&) const = default;
   };
 
+  /// Appends to neighbours_ the ranges of `cell` and of each neighbouring cell (each once).
+  void find_neighbour_ranges(const Cell& cell) {
+    std::array<Cell, 9> cells;
+    std::size_t used = 0;
+    if (cell.angle == kSpecial || cell.length == kSpecial) {
+      cells[used++] = cell;  // not finite / not positive: only exact partners can match
+    } else {
+      for (std::int64_t da = -1; da <= 1; ++da)
+        for (std::int64_t dl = -1; dl <= 1; ++dl) {
+          const Cell c{((cell.angle + da) % angle_cells_ + angle_cells_) % angle_cells_,
+                       single_length_cell_ ? cell.length : cell.length + dl};
+          if (std::find(cells.begin(), cells.begin() + used, c) == cells.begin() + used) cells[used++] = c;
+        }
+    }
+    for (std::size_t i = 0; i < used; ++i) {
+      auto it = std::lower_bound(ranges_.begin(), ranges_.end(), cells[i],
+                                 [](const Range& r, const Cell& k) { return r.cell < k; });
+      if (it != ranges_.end() && it->cell == cells[i]) neighbours_.push_back(static_cast<std::uint32_t>(it - ranges_.begin()));
+    }
+  }
+
   Cell cell_of(const model::Junction& junction) const {
     Cell cell;
     if (!std::isfinite(junction.angle_deg)) {
@@ -123,6 +137,9 @@ class SignatureCells {
   double log_cell_ = 1.0;
   std::vector<Entry> entries_;
   std::vector<Range> ranges_;
+  std::vector<std::uint32_t> range_of_;          // per junction: its cell's range
+  std::vector<std::uint32_t> neighbour_offsets_;  // per range: its neighbours in neighbours_
+  std::vector<std::uint32_t> neighbours_;         // ranges of neighbouring cells, per range
 };
 
 }  // namespace
@@ -138,7 +155,7 @@ AmbiguityResult analyse_ambiguity(const model::Topology& topology, const Ambigui
   std::vector<bool> crowded(count, false);
   for (JunctionIndex j = 0; j < count; ++j) {
     std::size_t candidates = 0;
-    cells.for_each_neighbour_cell(junction(j), [&](const auto& range) { candidates += range.end - range.begin; });
+    cells.for_each_neighbour_cell(j, [&](const auto& range) { candidates += range.end - range.begin; });
     crowded[j] = candidates - 1 > options.max_candidates;
   }
   cells.count_flagged(crowded);
@@ -147,7 +164,7 @@ AmbiguityResult analyse_ambiguity(const model::Topology& topology, const Ambigui
   std::vector<PairKey> related;
   for (JunctionIndex a = 0; a < count; ++a) {
     if (crowded[a]) continue;
-    cells.for_each_neighbour_cell(junction(a), [&](const auto& range) {
+    cells.for_each_neighbour_cell(a, [&](const auto& range) {
       for (std::size_t i = range.begin; i < range.end; ++i) {
         const JunctionIndex b = cells.member(i);
         if (b != a && signatures_match(junction(a), junction(b), options)) related.push_back(pair_key(a, b));
@@ -209,7 +226,7 @@ AmbiguityResult analyse_ambiguity(const model::Topology& topology, const Ambigui
     if (!crowded[j]) continue;
     ++result.crowded;
     std::size_t crowded_neighbours = 0;  // their pairs with j are not stored: count them all
-    cells.for_each_neighbour_cell(junction(j), [&](const auto& range) { crowded_neighbours += range.flagged; });
+    cells.for_each_neighbour_cell(j, [&](const auto& range) { crowded_neighbours += range.flagged; });
     result.confusable_with[j] += crowded_neighbours - 1;
   }
 
