@@ -16,3 +16,6 @@ target_link_libraries(osm_read_driver PRIVATE routegraph::importers_osm)
 # One whole import of any kind through the registry (importers/registry).
 add_executable(import_driver import_driver.cpp)
 target_link_libraries(import_driver PRIVATE routegraph::importers_registry)
+# The benchmark grid as a graph file (native or GeoJSON), for whole-command timings.
+add_executable(grid_driver grid_driver.cpp)
+target_link_libraries(grid_driver PRIVATE routegraph::io routegraph::model)

@@ -1,5 +1,5 @@
 // Benchmarks of the graph core: Topology construction on grids, validation of the reference
-// graphs and of a big grid, native XML read and write of a big grid.
+// graphs and of a big grid, native XML and GeoJSON read and write of a big grid.
 //
 // Run: build-bench/bench/bench_model [--benchmark_filter=REGEX]
 #include <benchmark/benchmark.h>
@@ -134,6 +134,40 @@ void BM_NativeRead(benchmark::State& state) {
   state.counters["nodes"] = static_cast<double>(nodes);
 }
 BENCHMARK(BM_NativeRead)->Arg(316)->Iterations(3)->Unit(benchmark::kMillisecond);
+
+// GeoJSON of the same grid, geo-referenced at 48 N, 11 E (GeoJSON needs an origin).
+std::string grid_geojson(std::size_t k) {
+  model::Graph graph = grid(k);
+  graph.origin = model::GeoOrigin{48.0, 11.0, 0.0};
+  graph.georeferenced = true;
+  return io::write_geojson(graph);
+}
+
+void BM_GeojsonWrite(benchmark::State& state) {
+  model::Graph graph = grid(static_cast<std::size_t>(state.range(0)));
+  graph.origin = model::GeoOrigin{48.0, 11.0, 0.0};
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    const std::string text = io::write_geojson(graph);
+    bytes = text.size();
+    benchmark::DoNotOptimize(text.data());
+  }
+  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(bytes));
+}
+BENCHMARK(BM_GeojsonWrite)->Arg(316)->Iterations(3)->Unit(benchmark::kMillisecond);
+
+void BM_GeojsonRead(benchmark::State& state) {
+  const std::string text = grid_geojson(static_cast<std::size_t>(state.range(0)));
+  std::size_t nodes = 0;
+  for (auto _ : state) {
+    const model::Graph graph = io::parse_geojson(text, "grid.geojson");
+    nodes = graph.nodes.size();
+    benchmark::DoNotOptimize(nodes);
+  }
+  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(text.size()));
+  state.counters["nodes"] = static_cast<double>(nodes);
+}
+BENCHMARK(BM_GeojsonRead)->Arg(316)->Iterations(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
