@@ -321,7 +321,20 @@ OrderedJson node_feature(const geo::LocalFrame& frame, const model::Node& node) 
   return feature(std::move(properties), "Point", geo_position(frame, node.position, "node '" + node.id + "' position"));
 }
 
-OrderedJson corridor_feature(const geo::LocalFrame& frame, const model::Graph& graph, const model::Corridor& corridor) {
+using NodesById = std::unordered_map<std::string_view, const model::Node*>;
+
+/// model::corridor_polyline() through an id table (it searches the nodes linearly, which made
+/// writing a 100,000-node graph quadratic: minutes).
+std::vector<model::Vec2> corridor_polyline(const NodesById& nodes, const model::Corridor& corridor) {
+  if (corridor.geometry.size() >= 2) return corridor.geometry;
+  const auto from = nodes.find(corridor.from), to = nodes.find(corridor.to);
+  if (from == nodes.end() || to == nodes.end())
+    throw ContractError("corridor '" + corridor.id + "' refers to missing node '" +
+                        (from != nodes.end() ? corridor.to : corridor.from) + "'");
+  return {from->second->position, to->second->position};
+}
+
+OrderedJson corridor_feature(const geo::LocalFrame& frame, const NodesById& nodes, const model::Corridor& corridor) {
   const std::string what = "corridor '" + corridor.id + "'";
   OrderedJson properties{{"kind", "corridor"}, {"id", corridor.id}, {"from", corridor.from}, {"to", corridor.to}};
   if (corridor.width) properties["width"] = require_finite(*corridor.width, what + " width");
@@ -330,7 +343,7 @@ OrderedJson corridor_feature(const geo::LocalFrame& frame, const model::Graph& g
   if (corridor.name) properties["name"] = *corridor.name;
   if (!corridor.provenance.empty()) properties["sources"] = corridor.provenance;
   OrderedJson line = OrderedJson::array();
-  for (const auto& point : model::corridor_polyline(graph, corridor)) line.push_back(geo_position(frame, point, what + " point"));
+  for (const auto& point : corridor_polyline(nodes, corridor)) line.push_back(geo_position(frame, point, what + " point"));
   return feature(std::move(properties), "LineString", std::move(line));
 }
 
@@ -359,7 +372,10 @@ std::string write_geojson(const model::Graph& graph) {
     first = false;
   };
   for (const auto& node : graph.nodes) append(node_feature(frame, node));
-  for (const auto& corridor : graph.corridors) append(corridor_feature(frame, graph, corridor));
+  NodesById nodes;
+  nodes.reserve(graph.nodes.size());
+  for (const auto& node : graph.nodes) nodes.emplace(node.id, &node);  // the first of a duplicate id, as Graph::find_node
+  for (const auto& corridor : graph.corridors) append(corridor_feature(frame, nodes, corridor));
   out += first ? "]\n}\n" : "\n  ]\n}\n";
   return out;
 }
