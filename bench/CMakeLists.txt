@@ -19,3 +19,6 @@ target_link_libraries(import_driver PRIVATE routegraph::importers_registry)
 # The benchmark grid as a graph file (native or GeoJSON), for whole-command timings.
 add_executable(grid_driver grid_driver.cpp)
 target_link_libraries(grid_driver PRIVATE routegraph::io routegraph::model)
+# Read / write / ambiguity drivers for instruction counts (scripts/count-instructions.sh).
+add_executable(io_driver io_driver.cpp)
+target_link_libraries(io_driver PRIVATE routegraph::io routegraph::validation routegraph::model)
