@@ -8,6 +8,6 @@ target_compile_options(routegraph PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(routegraph PRIVATE ROUTEGRAPH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(routegraph PRIVATE routegraph::io routegraph::validation routegraph::geo
                       routegraph::localization routegraph::integration routegraph::routing routegraph::simulation
-                      routegraph::drives routegraph::evaluation routegraph::importers_registry
+                      routegraph::drives routegraph::evaluation routegraph::importers_registry routegraph::interop
                       routegraph::model CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS routegraph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

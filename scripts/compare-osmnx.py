@@ -59,14 +59,16 @@ def way_passes(tags, refs, rules):
     return True
 
 
-def filtered_osm(path, rules):
-    """Write a copy of the OSM file with only the ways that pass; return its path."""
+def filtered_osm(path, keep):
+    """Write a copy of the OSM file with only the ways for which keep(tags, refs) is true (no
+    relations, only the nodes of those ways); return its path (the caller removes it).
+    Also used by scripts/compare-osmnx-networks.py."""
     tree = ET.parse(path)
     root = tree.getroot()
     for way in root.findall("way"):
         tags = {t.get("k"): t.get("v") for t in way.findall("tag")}
         refs = [nd.get("ref") for nd in way.findall("nd")]
-        if way_passes(tags, refs, rules):
+        if keep(tags, refs):
             # OSMnx builds edges from ways with a highway tag only in some versions: make sure
             # every kept way (e.g. indoor=corridor alone) carries one.
             if "highway" not in tags:
@@ -96,7 +98,8 @@ def osmnx_counts(path, tags, tolerance, keep_all):
     import osmnx as ox
     from shapely.geometry import LineString
 
-    work = filtered_osm(path, parse_filter(tags))
+    rules = parse_filter(tags)
+    work = filtered_osm(path, lambda way_tags, refs: way_passes(way_tags, refs, rules))
     try:
         graph = ox.graph_from_xml(work, bidirectional=False, simplify=True, retain_all=keep_all)
     finally:

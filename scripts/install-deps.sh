@@ -7,6 +7,8 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libgeographiclib-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   python3-numpy
+  libyaml-cpp-dev                          # core/interop: reads Open-RMF nav graphs as the fleet adapter does
+  python3-networkx python3-osmnx           # tests/interop: OSMnx and networkx load the GraphML and node-link exports
   libcpp-httplib-dev chromium chromium-driver python3-selenium  # routegraph edit and its browser test
 )
 sudo_cmd=()

@@ -117,6 +117,13 @@ RmfLayout layout_of(const model::Graph& graph) {
   return layout;
 }
 
+/// The mean plan position of a lift's stops (parse_graph moves every stop there too).
+model::Vec2 lift_centre(const RmfLayout& layout, const std::vector<std::pair<std::size_t, std::size_t>>& stops) {
+  model::Vec2 centre{0.0, 0.0};
+  for (const auto& [level, vertex] : stops) centre += layout.levels[level].vertices[vertex].position;
+  return centre / static_cast<double>(stops.size());
+}
+
 /// A YAML double-quoted scalar.
 std::string quoted(const std::string& text) {
   std::string out = "\"";
@@ -231,9 +238,7 @@ std::string write_rmf_nav_graph(const model::Graph& graph, const RmfOptions& opt
   if (!layout.lift_stops.empty()) {
     out << "lifts:\n";
     for (const auto& [shaft, stops] : layout.lift_stops) {
-      model::Vec2 centre{0.0, 0.0};
-      for (const auto& [l, v] : stops) centre += layout.levels[l].vertices[v].position;
-      centre /= static_cast<double>(stops.size());
+      const model::Vec2 centre = lift_centre(layout, stops);
       out << "  " << quoted(shaft) << ": {position: [" << real(centre.x()) << ", " << real(centre.y())
           << ", 0.0], dims: [" << real(options.lift_size_m) << ", " << real(options.lift_size_m) << "]}\n";
     }
@@ -273,9 +278,7 @@ std::string write_rmf_building(const model::Graph& graph, const RmfOptions& opti
   if (layout.lift_stops.empty()) out << " {}";
   out << "\n";
   for (const auto& [shaft, stops] : layout.lift_stops) {
-    model::Vec2 centre{0.0, 0.0};
-    for (const auto& [l, v] : stops) centre += layout.levels[l].vertices[v].position;
-    centre /= static_cast<double>(stops.size());
+    const model::Vec2 centre = lift_centre(layout, stops);
     const std::string first = layout.levels[stops.front().first].id, last = layout.levels[stops.back().first].id;
     out << "  " << quoted(shaft) << ":\n";
     out << "    x: " << real(centre.x()) << "\n    y: " << real(centre.y()) << "\n    yaw: 0.0\n";

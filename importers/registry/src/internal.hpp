@@ -14,6 +14,8 @@ Importer svg_importer();
 Importer indoorgml_importer();
 Importer occupancy_importer();
 Importer walls_importer();
+Importer nav2_importer();  // interop_kinds.cpp
+Importer rmf_importer();
 
 /// Option helpers: a typed option bound to a member reached by `at`.
 template <typename At>

@@ -1,6 +1,8 @@
 // The line kinds: osm, geojson, svg, indoorgml. A reader (importers/osm, geojson, svg,
 // indoorgml) makes lines, the topology builder (importers/polylines) the graph; the builder's
 // options are the same for the four kinds.
+#include <algorithm>
+
 #include "internal.hpp"
 #include "routegraph/usage_error.hpp"
 #include "routegraph/importers/geojson_lines.hpp"
@@ -70,24 +72,35 @@ Importer osm_importer() {
   OptionSpec tags;
   tags.name = "--tags";
   tags.value_name = "FILTER";
-  tags.help = "ways to keep, 'key=value|value,key'";
-  tags.default_note = "the pedestrian network: " + OsmTagFilter::pedestrian().to_string();
+  tags.help = "ways to keep, 'key=value|value,key,key!~value' (overrides --network)";
+  tags.default_note = "none: the --network preset";
   tags.parse = [](ImportOptions& o, const std::string& text) { o.osm_tags = OsmTagFilter::parse(text); };
+  OptionSpec network;
+  network.name = "--network";
+  network.value_name = "walk|bike|drive|all";
+  network.help = "the ways of OSMnx's network_type filter of that name";
+  network.default_note = ImportOptions{}.osm_network;
+  network.parse = [](ImportOptions& o, const std::string& text) {
+    const auto& names = OsmTagFilter::network_names();
+    if (std::find(names.begin(), names.end(), text) == names.end())
+      throw UsageError("--network '" + text + "': expected walk, bike, drive or all");
+    o.osm_network = text;
+  };
   OptionSpec skip = typed("--skip-bad-lines", "", "cut ways at nodes missing from the file (counted) instead of failing",
                           [](ImportOptions& o) { return &o.skip_bad_lines; });
-  Importer importer = line_kind("osm", "OpenStreetMap XML (.osm): ways of the pedestrian network (--tags) -> corridors",
-                                "OpenStreetMap XML file (.osm or .osm.gz)", {tags, line_origin(), skip});
+  Importer importer = line_kind("osm", "OpenStreetMap XML (.osm): ways of an OSMnx network (--network, --tags) -> corridors",
+                                "OpenStreetMap XML file (.osm or .osm.gz)", {network, tags, line_origin(), skip});
   importer.run = [](const std::filesystem::path& input, const ImportOptions& options) {
     OsmOptions osm;
     osm.skip_bad_ways = options.skip_bad_lines;
-    osm.filter = options.osm_tags;
+    osm.filter = options.osm_tags ? *options.osm_tags : OsmTagFilter::network(options.osm_network);
     osm.origin = geo_origin(options);
     if (options.progress)
       osm.progress = [&](std::size_t done, std::size_t total) {
         if (total > 0) options.progress(static_cast<double>(done) / static_cast<double>(total));
       };
     OsmImport read = read_osm(input, osm);
-    ReportJson reader{{"tag_filter", osm.filter.to_string()}};
+    ReportJson reader{{"network", options.osm_tags ? "tags" : options.osm_network}, {"tag_filter", osm.filter.to_string()}};
     const ReportJson counts = to_json(read.report);
     for (const auto& [key, value] : counts.items()) reader[key] = value;
     return build(read.lines, read.origin, options, std::move(reader));

@@ -26,7 +26,7 @@ ImportResult named(ImportResult result, const std::filesystem::path& input, cons
 std::vector<Importer> make_importers() {
   std::vector<Importer> list{detail::trajectory_importer(), detail::osm_importer(),       detail::geojson_importer(),
                              detail::svg_importer(),        detail::indoorgml_importer(), detail::occupancy_importer(),
-                             detail::walls_importer()};
+                             detail::walls_importer(),      detail::nav2_importer(),      detail::rmf_importer()};
   for (Importer& importer : list)
     importer.run = [run = std::move(importer.run)](const std::filesystem::path& input, const ImportOptions& options) {
       return named(run(input, options), input, options);

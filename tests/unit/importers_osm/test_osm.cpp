@@ -77,14 +77,58 @@ TEST(OsmTagFilter, ParsesPrintsAndMatches) {
   EXPECT_THROW(OsmTagFilter::parse("highway=footway,"), InputError);
 }
 
-TEST(OsmTagFilter, DefaultIsThePedestrianNetwork) {
+TEST(OsmTagFilter, PedestrianIsTheOldNarrowFilter) {
   const auto filter = OsmTagFilter::pedestrian();
   for (const char* value : {"footway", "path", "pedestrian", "steps", "corridor", "living_street", "service", "residential"})
     EXPECT_TRUE(filter.matches({{"highway", value}})) << value;
   EXPECT_TRUE(filter.matches({{"indoor", "corridor"}}));
   EXPECT_FALSE(filter.matches({{"highway", "motorway"}}));
   EXPECT_FALSE(filter.matches({{"indoor", "room"}}));
-  EXPECT_EQ(OsmOptions{}.filter, filter);
+}
+
+// OSMnx's network_type filters (osmnx _get_osm_filter), Overpass semantics: `!~` rejects a
+// value that contains an alternative anywhere (motorway_link is "motor").
+TEST(OsmTagFilter, NetworkPresetsAreOsmnxFilters) {
+  EXPECT_EQ(OsmOptions{}.filter, OsmTagFilter::network("walk"));
+  using Tags = std::vector<std::pair<std::string, std::string>>;
+  const auto keeps = [](const char* network, const Tags& tags) { return OsmTagFilter::network(network).matches(tags); };
+  for (const char* value : {"footway", "path", "steps", "service", "residential", "tertiary", "secondary", "corridor", "track"})
+    EXPECT_TRUE(keeps("walk", {{"highway", value}})) << value;
+  for (const char* value : {"cycleway", "motorway", "motorway_link", "proposed", "construction", "platform", "razed", "no"})
+    EXPECT_FALSE(keeps("walk", {{"highway", value}})) << value;
+  EXPECT_FALSE(keeps("walk", {{"indoor", "corridor"}}));  // no highway tag
+  EXPECT_FALSE(keeps("walk", {{"highway", "footway"}, {"foot", "no"}}));
+  EXPECT_FALSE(keeps("walk", {{"highway", "service"}, {"service", "private"}}));
+  EXPECT_FALSE(keeps("walk", {{"highway", "service"}, {"access", "private"}}));
+  EXPECT_FALSE(keeps("walk", {{"highway", "pedestrian"}, {"area", "yes"}}));
+  EXPECT_TRUE(keeps("walk", {{"highway", "service"}, {"access", "no"}}));  // only private is excluded
+  EXPECT_TRUE(keeps("bike", {{"highway", "cycleway"}}));
+  for (const char* value : {"footway", "steps", "corridor", "elevator", "motorway"})
+    EXPECT_FALSE(keeps("bike", {{"highway", value}})) << value;
+  EXPECT_FALSE(keeps("bike", {{"highway", "residential"}, {"bicycle", "no"}}));
+  EXPECT_TRUE(keeps("drive", {{"highway", "motorway"}}));
+  EXPECT_TRUE(keeps("drive", {{"highway", "residential"}}));
+  for (const char* value : {"service", "footway", "path", "track", "steps", "cycleway"})
+    EXPECT_FALSE(keeps("drive", {{"highway", value}})) << value;
+  EXPECT_FALSE(keeps("drive", {{"highway", "residential"}, {"motor_vehicle", "no"}}));
+  EXPECT_FALSE(keeps("drive", {{"highway", "tertiary"}, {"service", "driveway"}}));
+  for (const char* value : {"cycleway", "motorway", "footway", "service", "steps"})
+    EXPECT_TRUE(keeps("all", {{"highway", value}})) << value;
+  EXPECT_FALSE(keeps("all", {{"highway", "proposed"}}));
+  EXPECT_FALSE(keeps("all", {{"highway", "service"}, {"service", "private"}}));
+  EXPECT_THROW(OsmTagFilter::network("skate"), ContractError);
+  for (const std::string& name : OsmTagFilter::network_names())
+    EXPECT_EQ(OsmTagFilter::parse(OsmTagFilter::network(name).to_string()), OsmTagFilter::network(name)) << name;
+}
+
+TEST(OsmTagFilter, ExclusionsInTheTextSyntax) {
+  const auto filter = OsmTagFilter::parse("highway, access!~private|no , area!~");
+  EXPECT_EQ(filter.to_string(), "highway,access!~private|no,area!~");
+  EXPECT_TRUE(filter.matches({{"highway", "path"}}));
+  EXPECT_FALSE(filter.matches({{"highway", "path"}, {"access", "no"}}));
+  EXPECT_FALSE(filter.matches({{"highway", "path"}, {"area", "no"}}));  // no values: the key excludes
+  EXPECT_THROW(OsmTagFilter::parse("access!~private"), InputError);   // nothing to keep
+  EXPECT_THROW(OsmTagFilter::parse("highway,access!~private||no"), InputError);
 }
 
 TEST(Osm, WayBecomesLineInTheLocalFrame) {

@@ -90,7 +90,8 @@ TEST(Registry, OneCallImportsAsTheStagesByHand) {
   EXPECT_EQ(result.graph.name, "paths");  // the input's stem
   ASSERT_TRUE(result.graph.origin);
   EXPECT_EQ(result.report["crossings"], report.crossings);
-  EXPECT_EQ(result.report["tag_filter"], OsmTagFilter::pedestrian().to_string());
+  EXPECT_EQ(result.report["network"], "walk");
+  EXPECT_EQ(result.report["tag_filter"], OsmTagFilter::network("walk").to_string());
   EXPECT_EQ(result.report["ways_read"], read.report.ways_read);
   ImportOptions named;
   named.graph_name = "campus";

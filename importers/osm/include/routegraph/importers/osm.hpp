@@ -28,26 +28,41 @@ struct OsmTagRule {
   bool operator==(const OsmTagRule&) const = default;
 };
 
-/// Which ways become lines: a way passes if it matches any rule.
+/// Which ways become lines: a way passes if it matches any rule and no exclusion. An exclusion
+/// {key, values} rejects a way whose `key` tag contains one of `values` as a substring (an
+/// Overpass `["key"!~"v1|v2"]` clause, as OSMnx's network filters use them: unanchored and case
+/// sensitive); with no values it rejects any way that has the key.
 struct OsmTagFilter {
   std::vector<OsmTagRule> rules;
+  std::vector<OsmTagRule> exclusions;
 
-  /// The pedestrian network: highway=footway|path|pedestrian|steps|corridor|living_street|
-  /// service|residential and indoor=corridor.
+  /// The narrow pedestrian filter that was the default before the network presets:
+  /// highway=footway|path|pedestrian|steps|corridor|living_street|service|residential and
+  /// indoor=corridor (`--tags` with that text gives the same).
   static OsmTagFilter pedestrian();
-  /// Parses "key=value|value,key=value,key": rules separated by ',', values by '|', "key" or
-  /// "key=*" alone accepts any value; blanks around names are ignored. Throws
-  /// InputError(source = "tag filter") for empty text, an empty key or an empty value.
+  /// OSMnx's network_type filter of that name (osmnx/_overpass.py `_get_osm_filter`): "walk",
+  /// "bike", "drive" or "all". Every preset keeps ways with a highway tag and drops area=yes,
+  /// access=private and service=private; walk also drops cycleways, motor roads and foot=no;
+  /// bike footways, steps, corridors, lifts, motor roads and bicycle=no; drive everything that
+  /// is not for cars (paths, service roads, tracks, ...) and motor_vehicle/motorcar=no. Throws
+  /// ContractError for another name (callers check network_names()).
+  static OsmTagFilter network(std::string_view name);
+  /// "walk", "bike", "drive", "all".
+  static const std::vector<std::string>& network_names();
+  /// Parses "key=value|value,key=value,key,key!~value|value": rules separated by ',', values
+  /// by '|', "key" or "key=*" alone accepts any value, "key!~values" is an exclusion; blanks
+  /// around names are ignored. Throws InputError(source = "tag filter") for empty text, an
+  /// empty key or an empty value, or a filter of exclusions only.
   static OsmTagFilter parse(std::string_view text);
   /// The filter in the syntax parse() reads (parse(f.to_string()) == f).
   std::string to_string() const;
-  /// True if the tags (key, value pairs) match a rule.
+  /// True if the tags (key, value pairs) match a rule and no exclusion.
   bool matches(const std::vector<std::pair<std::string, std::string>>& tags) const;
   bool operator==(const OsmTagFilter&) const = default;
 };
 
 struct OsmOptions {
-  OsmTagFilter filter = OsmTagFilter::pedestrian();
+  OsmTagFilter filter = OsmTagFilter::network("walk");
   /// Ways that pass the filter but refer to nodes not in the file (an extract clipped at its
   /// border: the graph would end there without saying so). false: an InputError naming the
   /// way, its line and the node; true: such ways are cut where nodes are missing (dropped if no

@@ -61,7 +61,8 @@ struct ImportOptions {
   // --- osm, geojson, svg, indoorgml: the topology builder (importers/polylines)
   BuildOptions build;                     ///< keep_largest_component is set from keep_all_components
   bool keep_all_components = false;
-  OsmTagFilter osm_tags = OsmTagFilter::pedestrian();
+  std::string osm_network = "walk";       ///< osm: OSMnx network preset (OsmTagFilter::network)
+  std::optional<OsmTagFilter> osm_tags;   ///< osm: --tags; set, it overrides osm_network
   SvgLineOptions svg;                     ///< svg: scale, control points, curve flattening
   std::optional<std::string> indoorgml_level;      ///< indoorgml: only this level
   std::optional<int> indoorgml_utm_zone;           ///< indoorgml: UTM zone without a CRS
@@ -115,7 +116,8 @@ struct Importer {
   std::function<ImportResult(const std::filesystem::path& input, const ImportOptions& options)> run;
 };
 
-/// Every importer, in help order: trajectory, osm, geojson, svg, indoorgml, occupancy, walls.
+/// Every importer, in help order: trajectory, osm, geojson, svg, indoorgml, occupancy, walls,
+/// nav2, rmf.
 const std::vector<Importer>& importers();
 /// The importer of that name, nullptr if none.
 const Importer* find_importer(std::string_view name);

@@ -1,0 +1,45 @@
+// The kinds read by core/interop: nav2 (Nav2 route server GeoJSON) and rmf (Open-RMF nav graph
+// YAML). Both give a finished graph: no topology building, no options of their own.
+#include "internal.hpp"
+#include "routegraph/interop/interop.hpp"
+#include "routegraph/io/formats.hpp"
+
+namespace routegraph::importers::detail {
+namespace {
+
+ImportResult finished(model::Graph graph, const ImportOptions& options) {
+  if (options.default_width_m)
+    for (model::Corridor& corridor : graph.corridors)
+      if (!corridor.width) corridor.width = options.default_width_m;
+  ImportResult result;
+  std::size_t vertical = 0;
+  for (const model::Corridor& corridor : graph.corridors) vertical += corridor.vertical ? 1 : 0;
+  result.report["nodes"] = graph.nodes.size();
+  result.report["corridors"] = graph.corridors.size();
+  result.report["levels"] = graph.levels.size();
+  result.report["vertical_links"] = vertical;
+  result.graph = std::move(graph);
+  return result;
+}
+
+}  // namespace
+
+Importer nav2_importer() {
+  Importer importer{"nav2", "Nav2 route server graph GeoJSON (nav2_route): nodes, directed edges -> corridors",
+                    "Nav2 route graph GeoJSON file", {}, {}};
+  importer.run = [](const std::filesystem::path& input, const ImportOptions& options) {
+    return finished(interop::read_nav2(io::read_file(input), input.string()), options);
+  };
+  return importer;
+}
+
+Importer rmf_importer() {
+  Importer importer{"rmf", "Open-RMF nav graph YAML (fleet adapter): levels, vertices, lanes, lifts -> corridors",
+                    "Open-RMF nav graph YAML file", {}, {}};
+  importer.run = [](const std::filesystem::path& input, const ImportOptions& options) {
+    return finished(interop::read_rmf_nav_graph(io::read_file(input), input.string()), options);
+  };
+  return importer;
+}
+
+}  // namespace routegraph::importers::detail

@@ -1,0 +1,1 @@
+building_name: x
