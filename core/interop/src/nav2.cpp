@@ -107,7 +107,7 @@ std::string write_nav2(const model::Graph& graph, const Nav2Options& options) {
     ids.push_back(static_cast<unsigned>(indexed.node_index.at(corridor.to)));
   }
   const auto edge = [&](const model::Corridor& corridor, const model::Vec2& a, const model::Vec2& b, unsigned start,
-                        unsigned end, bool leaves_junction) {
+                        unsigned end, double length, bool leaves_junction) {
     Json metadata{{"routegraph_corridor", corridor.id}};
     if (corridor.width) metadata["width"] = *corridor.width;
     if (options.speed_limit_percent > 0.0) metadata["speed_limit"] = options.speed_limit_percent;
@@ -117,7 +117,7 @@ std::string write_nav2(const model::Graph& graph, const Nav2Options& options) {
       metadata["vertical"] = model::to_string(corridor.vertical->kind);
       if (!corridor.vertical->shaft.empty()) metadata["shaft"] = corridor.vertical->shaft;
     }
-    const double cost = (b - a).norm() + (leaves_junction ? options.turn_penalty_m : 0.0);
+    const double cost = length + (leaves_junction ? options.turn_penalty_m : 0.0);
     Json properties{{"id", next_id++}, {"startid", start}, {"endid", end}, {"cost", cost},
                     {"overridable", true}, {"metadata", std::move(metadata)}};
     features.push_back(Json{{"type", "Feature"},
@@ -129,12 +129,18 @@ std::string write_nav2(const model::Graph& graph, const Nav2Options& options) {
     const model::Corridor& corridor = graph.corridors[c];
     const auto& line = indexed.polylines[c];
     const auto& ids = chain_ids[c];
+    // The cost is the corridor's length (a measured one, a lift's travel) shared by its segments
+    // in proportion to their plan length (equally if it has none).
+    const double plan = model::polyline_length(line), length = model::corridor_length(graph, corridor);
+    const auto share = [&, plan, length, segments = line.size() - 1](const model::Vec2& a, const model::Vec2& b) {
+      return plan > 0.0 ? (b - a).norm() * length / plan : length / static_cast<double>(segments);
+    };
     const bool from_junction = degree[ids.front()] >= 3, to_junction = degree[ids.back()] >= 3;
     for (std::size_t k = 0; k + 1 < line.size(); ++k)
-      edge(corridor, line[k], line[k + 1], ids[k], ids[k + 1], k == 0 && from_junction);
+      edge(corridor, line[k], line[k + 1], ids[k], ids[k + 1], share(line[k], line[k + 1]), k == 0 && from_junction);
     if (!corridor.oneway)
       for (std::size_t k = line.size() - 1; k > 0; --k)
-        edge(corridor, line[k], line[k - 1], ids[k], ids[k - 1], k == line.size() - 1 && to_junction);
+        edge(corridor, line[k], line[k - 1], ids[k], ids[k - 1], share(line[k], line[k - 1]), k == line.size() - 1 && to_junction);
   }
   Json document{{"type", "FeatureCollection"}, {"name", graph.name}};
   if (graph.origin)

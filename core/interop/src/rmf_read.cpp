@@ -226,6 +226,10 @@ class RmfReader {
         corridor.from = lower.id;
         corridor.to = upper.id;
         corridor.vertical = model::VerticalLink{model::VerticalKind::lift, lift};
+        // The lift's travel: the levels' elevation difference, where both are given.
+        const model::Level* a = graph.find_level(lower.level);
+        const model::Level* b = graph.find_level(upper.level);
+        if (a && b && a->elevation && b->elevation) corridor.measured_length = std::abs(*b->elevation - *a->elevation);
         graph.corridors.push_back(std::move(corridor));
       }
     }

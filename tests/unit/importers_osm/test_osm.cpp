@@ -172,7 +172,9 @@ TEST(Osm, RequestedOriginIsUsed) {
 TEST(Osm, TagFilterDropsAndCounts) {
   const std::string ways = footway(1, {1, 2}) + way(2, {2, 3}, {{"highway", "primary"}}) +
                            way(3, {3, 4}, {{"indoor", "corridor"}}) + way(4, {1, 4}, {{"barrier", "fence"}});
-  auto result = parse(osm(ways));
+  OsmOptions pedestrian;  // the old narrow filter, which keeps indoor=corridor
+  pedestrian.filter = OsmTagFilter::pedestrian();
+  auto result = parse(osm(ways), pedestrian);
   ASSERT_EQ(result.lines.size(), 2u);
   EXPECT_EQ(result.lines[0].id, "osm:way/1");
   EXPECT_EQ(result.lines[1].id, "osm:way/3");
@@ -231,13 +233,15 @@ TEST(Osm, WidthValues) {
 }
 
 TEST(Osm, ClosedAreasDroppedClosedLoopsKept) {
+  OsmOptions pedestrian;  // the old narrow filter: area=yes ways reach the closed-area rule
+  pedestrian.filter = OsmTagFilter::pedestrian();
   const auto result = parse(osm(
       way(1, {1, 2, 3, 1}, {{"highway", "pedestrian"}, {"area", "yes"}}) +  // a square: area
       footway(2, {1, 2, 3, 1}) +                                            // closed footway: loop
       way(3, {1, 2, 3, 4, 1}, {{"highway", "service"}, {"amenity", "parking"}}) +  // parking outline
       way(4, {1, 2, 3, 1}, {{"indoor", "corridor"}}) +                      // SIT corridor outline
       way(5, {1, 2, 3, 1}, {{"highway", "pedestrian"}, {"building", "yes"}, {"area", "no"}}) +  // area=no wins
-      footway(6, {1, 2, 3}, {{"area", "yes"}})));                           // open: a line anyway
+      footway(6, {1, 2, 3}, {{"area", "yes"}})), pedestrian);               // open: a line anyway
   ASSERT_EQ(result.lines.size(), 3u);
   EXPECT_EQ(result.lines[0].id, "osm:way/2");
   EXPECT_EQ(result.lines[0].points.size(), 4u);

@@ -47,7 +47,9 @@ TEST(OsmSharedData, TinyFile) {
 TEST(OsmSharedData, CampusLines) {
   const auto path = shared_osm("pickle-research-campus.osm");
   REQUIRE_SHARED(path);
-  const auto result = read_osm(path);
+  OsmOptions pedestrian;  // the figures of the old default filter (issue 4); walk: below
+  pedestrian.filter = OsmTagFilter::pedestrian();
+  const auto result = read_osm(path, pedestrian);
   const auto& report = result.report;
   EXPECT_EQ(report.nodes_read, 11866u);
   EXPECT_EQ(report.ways_read, 1783u);
@@ -78,7 +80,9 @@ TEST(OsmSharedData, CampusLines) {
 TEST(OsmSharedData, CampusBuildsAValidGraph) {
   const auto path = shared_osm("pickle-research-campus.osm");
   REQUIRE_SHARED(path);
-  const auto result = read_osm(path);
+  OsmOptions pedestrian;
+  pedestrian.filter = OsmTagFilter::pedestrian();
+  const auto result = read_osm(path, pedestrian);
   BuildReport build_report;
   model::Graph graph = build_graph(result.lines, BuildOptions{}, &build_report);
   graph.origin = result.origin;
@@ -110,6 +114,25 @@ TEST(OsmSharedData, CampusBuildsAValidGraph) {
   for (const auto& corridor : road_graph.corridors) road_length += model::corridor_length(road_graph, corridor);
   EXPECT_GT(road_length, 0.95 * total_length(all.lines));
   EXPECT_FALSE(validation::has_errors(validation::validate(road_graph).issues));
+}
+
+}  // namespace
+}  // namespace routegraph::importers
+
+namespace routegraph::importers {
+namespace {
+
+// The default since issue 14, OSMnx's walk filter: the roads join the paths, one network of
+// about 259 km (OSMnx's graph_from_xml on the same ways: 259.0 km, docs/importers.md).
+TEST(OsmSharedData, CampusWalkDefaultIsOneNetwork) {
+  const auto path = shared_osm("pickle-research-campus.osm");
+  REQUIRE_SHARED(path);
+  const auto result = read_osm(path);
+  EXPECT_EQ(result.report.ways_read - result.report.ways_dropped.at(osm_drop::filtered_by_tags), 1187u);  // as OSMnx
+  BuildReport build_report;
+  model::Graph graph = build_graph(result.lines, BuildOptions{}, &build_report);
+  EXPECT_NEAR(model::total_length(graph) / 1000.0, 258.8, 0.5);
+  EXPECT_LT(build_report.nodes_in_smaller_components, 150u);
 }
 
 }  // namespace

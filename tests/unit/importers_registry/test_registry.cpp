@@ -30,8 +30,8 @@ TEST(Registry, ListsEveryKindOnceWithDistinctOptions) {
       for (const OptionSpec& shared : shared_options()) EXPECT_NE(option.name, shared.name) << importer.name;
     }
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"trajectory", "osm", "geojson", "svg", "indoorgml", "occupancy", "walls"}));
-  EXPECT_EQ(importer_names(), "trajectory, osm, geojson, svg, indoorgml, occupancy, walls");
+  EXPECT_EQ(names, (std::vector<std::string>{"trajectory", "osm", "geojson", "svg", "indoorgml", "occupancy", "walls", "nav2", "rmf"}));
+  EXPECT_EQ(importer_names(), "trajectory, osm, geojson, svg, indoorgml, occupancy, walls, nav2, rmf");
   EXPECT_EQ(find_importer("occupancy")->name, "occupancy");
   EXPECT_EQ(find_importer("osmium"), nullptr);
 }

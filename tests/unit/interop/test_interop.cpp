@@ -34,7 +34,7 @@ TEST(ThreeLevelBuilding, FixtureIsTheDescribedBuilding) {
   EXPECT_EQ(*g.levels[2].elevation, 8.0);
   EXPECT_EQ(g.nodes.size(), 12u);
   EXPECT_EQ(g.corridors.size(), 15u);
-  EXPECT_DOUBLE_EQ(model::total_length(g), 360.0);
+  EXPECT_DOUBLE_EQ(model::total_length(g), 376.0);  // 360 m of floors, lifts 2 x 4 m, stairs 8 m
   EXPECT_EQ(g.find_corridor("L1-1-2")->vertical->shaft, "L1");
   EXPECT_EQ(g.find_corridor("S1-0-1")->vertical->kind, model::VerticalKind::stairs);
 }
@@ -355,7 +355,7 @@ TEST(NodeLink, BothEdgeKeys) {
   double length = 0;
   for (const Json& link : doc["links"])
     if (!link["reversed"].get<bool>()) length += link["length"].get<double>();
-  EXPECT_DOUBLE_EQ(length, 360.0);
+  EXPECT_DOUBLE_EQ(length, 376.0);
 }
 
 TEST(Lif, LayoutsPerLevelWithCorridors) {
