@@ -14,8 +14,6 @@ ImportResult finished(model::Graph graph, const ImportOptions& options) {
   ImportResult result;
   std::size_t vertical = 0;
   for (const model::Corridor& corridor : graph.corridors) vertical += corridor.vertical ? 1 : 0;
-  result.report["nodes"] = graph.nodes.size();
-  result.report["corridors"] = graph.corridors.size();
   result.report["levels"] = graph.levels.size();
   result.report["vertical_links"] = vertical;
   result.graph = std::move(graph);
