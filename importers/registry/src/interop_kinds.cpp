@@ -20,24 +20,25 @@ ImportResult finished(model::Graph graph, const ImportOptions& options) {
   return result;
 }
 
-}  // namespace
-
-Importer nav2_importer() {
-  Importer importer{"nav2", "Nav2 route server graph GeoJSON (nav2_route): nodes, directed edges -> corridors",
-                    "Nav2 route graph GeoJSON file", {}, {}};
-  importer.run = [](const std::filesystem::path& input, const ImportOptions& options) {
-    return finished(interop::read_nav2(io::read_file(input), input.string()), options);
+Importer finished_kind(std::string name, std::string summary, std::string input,
+                       model::Graph (*read)(std::string_view, const std::string&)) {
+  Importer importer{std::move(name), std::move(summary), std::move(input), {}, {}};
+  importer.run = [read](const std::filesystem::path& path, const ImportOptions& options) {
+    return finished(read(io::read_file(path), path.string()), options);
   };
   return importer;
 }
 
+}  // namespace
+
+Importer nav2_importer() {
+  return finished_kind("nav2", "Nav2 route server graph GeoJSON (nav2_route): nodes, directed edges -> corridors",
+                       "Nav2 route graph GeoJSON file", &interop::read_nav2);
+}
+
 Importer rmf_importer() {
-  Importer importer{"rmf", "Open-RMF nav graph YAML (fleet adapter): levels, vertices, lanes, lifts -> corridors",
-                    "Open-RMF nav graph YAML file", {}, {}};
-  importer.run = [](const std::filesystem::path& input, const ImportOptions& options) {
-    return finished(interop::read_rmf_nav_graph(io::read_file(input), input.string()), options);
-  };
-  return importer;
+  return finished_kind("rmf", "Open-RMF nav graph YAML (fleet adapter): levels, vertices, lanes, lifts -> corridors",
+                       "Open-RMF nav graph YAML file", &interop::read_rmf_nav_graph);
 }
 
 }  // namespace routegraph::importers::detail

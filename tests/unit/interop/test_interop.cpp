@@ -21,6 +21,17 @@ model::Graph building() {
   return io::read_graph(std::string(ROUTEGRAPH_SOURCE_DIR) + "/tests/fixtures/levels/three-level-building.rgx");
 }
 
+/// The InputError's message of reading `text`, or "no error".
+std::string read_error(model::Graph (*read)(std::string_view, const std::string&), const std::string& text,
+                       const std::string& source) {
+  try {
+    read(text, source);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 std::string lint_text(const model::Graph& graph, Target target, const ExportOptions& options = {}) {
   std::string text;
   for (const LintIssue& issue : lint(graph, target, options)) text += issue.element + ": " + issue.message + "\n";
@@ -192,14 +203,7 @@ TEST(Nav2, ReadsGraphsOfOtherTools) {
 }
 
 TEST(Nav2, ReaderErrorsNameTheFeature) {
-  const auto message = [](const std::string& text) {
-    try {
-      read_nav2(text, "bad.geojson");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  const auto message = [](const std::string& text) { return read_error(read_nav2, text, "bad.geojson"); };
   EXPECT_NE(message("{").find("bad.geojson: invalid JSON"), std::string::npos);
   EXPECT_NE(message(R"({"features": [{"geometry": {"type": "Point", "coordinates": [0, 0]}, "properties": {"id": 0}},
     {"geometry": {"type": "LineString"}, "properties": {"id": 1, "startid": 0, "endid": 7}}]})")
@@ -282,14 +286,7 @@ levels:
 }
 
 TEST(Rmf, ReaderErrors) {
-  const auto message = [](const std::string& text) {
-    try {
-      read_rmf_nav_graph(text, "bad.yaml");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  const auto message = [](const std::string& text) { return read_error(read_rmf_nav_graph, text, "bad.yaml"); };
   EXPECT_NE(message("building_name: x\n").find("bad.yaml: not an RMF nav graph: the [levels] key is missing"), std::string::npos);
   EXPECT_NE(message("levels:\n  L1:\n    vertices: [[0, 0, {}]]\n    lanes: [[0, 3, {}]]\n").find("vertex index out of range"),
             std::string::npos);
