@@ -30,8 +30,8 @@ TEST(Registry, ListsEveryKindOnceWithDistinctOptions) {
       for (const OptionSpec& shared : shared_options()) EXPECT_NE(option.name, shared.name) << importer.name;
     }
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"trajectory", "osm", "geojson", "svg", "indoorgml", "occupancy", "walls"}));
-  EXPECT_EQ(importer_names(), "trajectory, osm, geojson, svg, indoorgml, occupancy, walls");
+  EXPECT_EQ(names, (std::vector<std::string>{"trajectory", "osm", "geojson", "svg", "indoorgml", "occupancy", "walls", "nav2", "rmf"}));
+  EXPECT_EQ(importer_names(), "trajectory, osm, geojson, svg, indoorgml, occupancy, walls, nav2, rmf");
   EXPECT_EQ(find_importer("occupancy")->name, "occupancy");
   EXPECT_EQ(find_importer("osmium"), nullptr);
 }
@@ -90,7 +90,8 @@ TEST(Registry, OneCallImportsAsTheStagesByHand) {
   EXPECT_EQ(result.graph.name, "paths");  // the input's stem
   ASSERT_TRUE(result.graph.origin);
   EXPECT_EQ(result.report["crossings"], report.crossings);
-  EXPECT_EQ(result.report["tag_filter"], OsmTagFilter::pedestrian().to_string());
+  EXPECT_EQ(result.report["network"], "walk");
+  EXPECT_EQ(result.report["tag_filter"], OsmTagFilter::network("walk").to_string());
   EXPECT_EQ(result.report["ways_read"], read.report.ways_read);
   ImportOptions named;
   named.graph_name = "campus";
