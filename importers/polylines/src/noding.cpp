@@ -51,37 +51,77 @@ void drop_consecutive_duplicates(std::vector<std::uint32_t>& sequence) {
   sequence.erase(std::unique(sequence.begin(), sequence.end()), sequence.end());
 }
 
+// A segment of a clean line, and the piece of plane it covers: its end points in a canonical
+// order (so that A-B and B-A are one piece) and the level and layer it lies on.
+struct SegmentRef {
+  std::uint32_t line = 0, segment = 0;
+  Vec2 a{0.0, 0.0}, b{0.0, 0.0};
+};
+using PieceKey = std::tuple<int, int, double, double, double, double>;
+PieceKey piece_key(const CleanLine& line, const Vec2& a, const Vec2& b) {
+  const bool a_first = std::tie(a.x(), a.y()) <= std::tie(b.x(), b.y());
+  const Vec2& p = a_first ? a : b;
+  const Vec2& q = a_first ? b : a;
+  return {line.level, line.layer, p.x(), p.y(), q.x(), q.y()};
+}
+
 // Crossings between segments of lines that do not share a vertex there. Every segment is its
 // own polyline (tag = global segment index), so a line crossing itself is found too, while
 // consecutive segments (sharing their vertex, excluded by the end point tolerance) are not.
+//
+// Bounded work: segments covering the same piece of plane (the same two end points, in either
+// order, on the same level and layer: a line running back and forth over itself, ways drawn
+// twice) are intersected once, as one piece, and every copy gets that piece's insertions. n
+// copies of one piece would otherwise be n^2 / 2 overlapping pairs, each noded at its
+// midpoint (issue #16: 4,000 refs bouncing between two nodes took 6 s and 1 GB).
 std::vector<Insertion> crossing_insertions(const std::vector<CleanLine>& lines) {
-  std::vector<geometry::TaggedPolyline> segments;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> owner;  // (line, segment) per tag
+  std::vector<SegmentRef> all;
   for (std::uint32_t l = 0; l < lines.size(); ++l)
-    for (std::uint32_t k = 0; k + 1 < lines[l].points.size(); ++k) {
-      segments.push_back({segments.size(), {lines[l].points[k], lines[l].points[k + 1]}});
-      owner.emplace_back(l, k);
-    }
+    for (std::uint32_t k = 0; k + 1 < lines[l].points.size(); ++k)
+      all.push_back({l, k, lines[l].points[k], lines[l].points[k + 1]});
+  // piece_of[s]: the index of the first segment covering the same piece (first in input order).
+  std::vector<std::uint32_t> order(all.size());
+  for (std::uint32_t s = 0; s < all.size(); ++s) order[s] = s;
+  std::vector<PieceKey> keys(all.size());
+  for (std::uint32_t s = 0; s < all.size(); ++s) keys[s] = piece_key(lines[all[s].line], all[s].a, all[s].b);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return std::tie(keys[x], x) < std::tie(keys[y], y); });
+  std::vector<std::uint32_t> piece_of(all.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    piece_of[order[i]] = (i > 0 && keys[order[i]] == keys[order[i - 1]]) ? piece_of[order[i - 1]] : order[i];
+
+  std::vector<geometry::TaggedPolyline> pieces;  // tag = index of the piece's first segment
+  for (std::uint32_t s = 0; s < all.size(); ++s)
+    if (piece_of[s] == s) pieces.push_back({s, {all[s].a, all[s].b}});
   geometry::IntersectOptions options;
   options.endpoint_tolerance_m = kShared;
-  std::vector<Insertion> insertions;
-  for (const geometry::Crossing& crossing : geometry::intersect(segments, options)) {
-    const std::size_t tags[2] = {crossing.tag_a, crossing.tag_b};
-    const CleanLine& x = lines[owner[tags[0]].first];
-    const CleanLine& y = lines[owner[tags[1]].first];
+  // Meeting points per piece (the piece's first segment), then copied to every segment.
+  std::vector<std::pair<std::uint32_t, Vec2>> meetings;
+  for (const geometry::Crossing& crossing : geometry::intersect(pieces, options)) {
+    const std::uint32_t tags[2] = {static_cast<std::uint32_t>(crossing.tag_a), static_cast<std::uint32_t>(crossing.tag_b)};
+    const CleanLine& x = lines[all[tags[0]].line];
+    const CleanLine& y = lines[all[tags[1]].line];
     if (apart(x.level, x.layer, y.level, y.layer)) continue;  // a bridge or tunnel
     // A meeting at a segment end (a T, a vertex on the other line) is put exactly on that end
     // so that the vertex registry makes it one vertex.
     Vec2 point = crossing.point;
-    for (std::size_t tag : tags)
-      for (const Vec2& end : segments[tag].points)
+    for (std::uint32_t tag : tags)
+      for (const Vec2& end : {all[tag].a, all[tag].b})
         if ((point - end).norm() <= kOnVertex) point = end;
-    for (std::size_t tag : tags) {
-      const Vec2& a = segments[tag].points[0];
-      const Vec2& b = segments[tag].points[1];
-      if ((point - a).norm() <= kShared || (point - b).norm() <= kShared) continue;
-      insertions.push_back({owner[tag].first, owner[tag].second, model::project_param(point, a, b), point, kNoVertex});
+    for (std::uint32_t tag : tags) {
+      if ((point - all[tag].a).norm() <= kShared || (point - all[tag].b).norm() <= kShared) continue;
+      meetings.emplace_back(tag, point);
     }
+  }
+  std::sort(meetings.begin(), meetings.end(), [](const auto& l, const auto& r) {
+    return std::tie(l.first, l.second.x(), l.second.y()) < std::tie(r.first, r.second.x(), r.second.y());
+  });
+  std::vector<Insertion> insertions;
+  for (std::uint32_t s = 0; s < all.size(); ++s) {
+    const std::uint32_t piece = piece_of[s];
+    auto it = std::lower_bound(meetings.begin(), meetings.end(), piece,
+                               [](const auto& meeting, std::uint32_t tag) { return meeting.first < tag; });
+    for (; it != meetings.end() && it->first == piece; ++it)
+      insertions.push_back({all[s].line, all[s].segment, model::project_param(it->second, all[s].a, all[s].b), it->second, kNoVertex});
   }
   std::sort(insertions.begin(), insertions.end());
   return insertions;

@@ -62,6 +62,28 @@ TEST(BuildGraph, SelfCrossingLineGetsANode) {
   expect_valid(graph);
 }
 
+// Issue #16: a line running back and forth over itself (an OSM way whose refs bounce between
+// its own nodes) is the same corridors as the line drawn once; its copies of one segment are
+// noded once (this took 6 s and 1 GB at 4,000 refs when every pair of copies was noded).
+TEST(BuildGraph, LineRunningBackAndForthOverItselfIsTheLineDrawnOnce) {
+  SourceLine bouncing = make_line("bounce", {});
+  const Vec2 stops[3] = {{0, 0}, {10, 0}, {10, 10}};  // an L, walked 0 1 2 1 0 1 2 1 ...
+  for (int k = 0; k < 8000; ++k) bouncing.points.push_back(stops[(k % 4 == 3) ? 1 : k % 4]);
+  const SourceLine crossing = make_line("cross", {{5, -5}, {5, 5}});
+  BuildReport report;
+  const auto graph = build_graph({bouncing, crossing}, keep_all(), &report);
+  const auto once = build_graph({make_line("once", {{0, 0}, {10, 0}, {10, 10}}), crossing}, keep_all());
+  ASSERT_EQ(graph.nodes.size(), once.nodes.size());
+  ASSERT_EQ(graph.corridors.size(), once.corridors.size());
+  for (const auto& c : once.corridors) {
+    const auto* from = &*std::find_if(once.nodes.begin(), once.nodes.end(), [&](const auto& n) { return n.id == c.from; });
+    const auto* to = &*std::find_if(once.nodes.begin(), once.nodes.end(), [&](const auto& n) { return n.id == c.to; });
+    EXPECT_NE(corridor_between(graph, from->position, to->position), nullptr) << c.id;
+  }
+  EXPECT_EQ(report.crossings, 1u);  // (5, 0), once for all 2,000 copies of the segment
+  expect_valid(graph);
+}
+
 TEST(BuildGraph, TNearMissIsSnapped) {
   BuildReport report;
   const auto graph =
