@@ -3,4 +3,4 @@
 rg_add_module(importers_osm
   SOURCES src/xml_stream.cpp src/tag_filter.cpp src/osm.cpp
   PUBLIC_DEPS routegraph::importers_polylines routegraph::model
-  PRIVATE_DEPS routegraph::geo tinyxml2::tinyxml2 ZLIB::ZLIB)
+  PRIVATE_DEPS routegraph::geo routegraph::io tinyxml2::tinyxml2 ZLIB::ZLIB)

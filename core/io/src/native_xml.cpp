@@ -9,6 +9,7 @@
 #include "routegraph/error.hpp"
 #include "routegraph/geo/local_frame.hpp"
 #include "routegraph/io/formats.hpp"
+#include "routegraph/io/xml_error.hpp"
 #include "text.hpp"
 
 namespace routegraph::io {
@@ -20,21 +21,6 @@ using tinyxml2::XMLNode;
 
 constexpr int kNativeVersion = 1;
 
-std::string parse_error_text(const tinyxml2::XMLDocument& document) {
-  switch (document.ErrorID()) {
-    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: return "no XML element found (empty or not XML)";
-    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: return "closing tag does not match the open element";
-    case tinyxml2::XML_ERROR_PARSING_ELEMENT: return "malformed or unclosed element (truncated file?)";
-    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: return "malformed attribute (missing quote, or truncated file?)";
-    case tinyxml2::XML_ERROR_PARSING_TEXT: return "malformed text (truncated file?)";
-    case tinyxml2::XML_ERROR_PARSING_CDATA: return "malformed CDATA section";
-    case tinyxml2::XML_ERROR_PARSING_COMMENT: return "malformed comment";
-    case tinyxml2::XML_ERROR_PARSING_DECLARATION: return "malformed XML declaration";
-    case tinyxml2::XML_ERROR_PARSING_UNKNOWN: return "malformed <!...> section";
-    default: return std::string("XML parse error ") + document.ErrorName();
-  }
-}
-
 /// Reads one document; every failure is an InputError naming the source and the line.
 class NativeReader {
  public:
@@ -45,7 +31,7 @@ class NativeReader {
     if (auto line = detail::first_nul_line(text)) fail(*line, "", "binary data (NUL byte), not XML");
     tinyxml2::XMLDocument document(true, tinyxml2::PRESERVE_WHITESPACE);
     if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
-      fail(document.ErrorLineNum() > 0 ? document.ErrorLineNum() : 1, "", parse_error_text(document));
+      fail(document.ErrorLineNum() > 0 ? document.ErrorLineNum() : 1, "", xml_error_text(document.ErrorID()));
     const XMLElement* root = document.RootElement();
     if (!root) fail(1, "", "no XML element found");
     if (std::string_view(root->Name()) != "routegraph")

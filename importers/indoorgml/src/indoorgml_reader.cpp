@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "routegraph/io/xml_error.hpp"
 #include "routegraph/error.hpp"
 #include "routegraph/io/formats.hpp"
 #include "routegraph/importers/indoorgml.hpp"
@@ -199,21 +200,12 @@ class NetworkReader {
   int dimension_ = 0;  // of the first gml:pos
 };
 
-std::string xml_error_text(const tinyxml2::XMLDocument& document) {
-  switch (document.ErrorID()) {
-    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: return "no XML element found (empty or not XML)";
-    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: return "closing tag does not match the open element";
-    case tinyxml2::XML_ERROR_PARSING_ELEMENT: return "malformed or unclosed element (truncated file?)";
-    default: return std::string("malformed XML (") + document.ErrorName() + ", truncated file?)";
-  }
-}
-
 }  // namespace
 
 IndoorNetwork parse_indoorgml_network(std::string_view text, const std::string& source) {
   tinyxml2::XMLDocument document;
   if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
-    throw InputError(source, document.ErrorLineNum() > 0 ? document.ErrorLineNum() : 1, "", xml_error_text(document));
+    throw InputError(source, document.ErrorLineNum() > 0 ? document.ErrorLineNum() : 1, "", io::xml_error_text(document.ErrorID()));
   return NetworkReader(source).read(*document.RootElement());
 }
 

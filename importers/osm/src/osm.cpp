@@ -16,6 +16,7 @@
 #include "routegraph/error.hpp"
 #include "routegraph/geo/local_frame.hpp"
 #include "routegraph/importers/wgs84_lines.hpp"
+#include "routegraph/io/xml_error.hpp"
 #include "xml_stream.hpp"
 
 namespace routegraph::importers {
@@ -81,16 +82,6 @@ int layer_of(const Tags& tags) {
   return 0;
 }
 
-/// tinyxml2's error for one element, in words.
-std::string xml_error_text(const tinyxml2::XMLDocument& document) {
-  switch (document.ErrorID()) {
-    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: return "closing tag does not match the open element";
-    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: return "malformed attribute (missing quote?)";
-    case tinyxml2::XML_ERROR_PARSING_ELEMENT: return "malformed or unclosed element";
-    default: return document.ErrorName();
-  }
-}
-
 class OsmReader {
  public:
   OsmReader(std::string source, const OsmOptions& options) : source_(std::move(source)), options_(options) {}
@@ -118,7 +109,7 @@ class OsmReader {
     if (document_.Error()) {
       const int line = child.line + std::max(0, document_.ErrorLineNum() - 1);
       throw InputError(source_, line, "<" + std::string(child.name) + ">",
-                       "malformed XML: " + xml_error_text(document_));
+                       "malformed XML: " + io::xml_error_text(document_.ErrorID()));
     }
     return *document_.RootElement();
   }

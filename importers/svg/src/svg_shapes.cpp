@@ -10,6 +10,7 @@
 
 #include "routegraph/error.hpp"
 #include "routegraph/io/formats.hpp"
+#include "routegraph/io/xml_error.hpp"
 #include "svg_geometry.hpp"
 
 namespace routegraph::importers {
@@ -45,16 +46,6 @@ bool is_hidden(const XMLElement& element) {
 bool is_shape(std::string_view tag, const SvgReadOptions& options) {
   return tag == "line" || tag == "polyline" || tag == "polygon" || tag == "rect" || tag == "path" ||
          (options.circles && (tag == "circle" || tag == "ellipse"));
-}
-
-std::string xml_error_text(const tinyxml2::XMLDocument& document) {
-  switch (document.ErrorID()) {
-    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: return "no XML element found (empty or not XML)";
-    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: return "closing tag does not match the open element";
-    case tinyxml2::XML_ERROR_PARSING_ELEMENT: return "malformed or unclosed element (truncated file?)";
-    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: return "malformed attribute (missing quote, or truncated file?)";
-    default: return std::string("malformed XML (") + document.ErrorName() + ")";
-  }
 }
 
 class ShapeReader {
@@ -261,7 +252,7 @@ SvgDrawing parse_svg_shapes(std::string_view text, const std::string& source, co
     throw ContractError("SvgReadOptions::flatten_tolerance must be > 0 and finite");
   tinyxml2::XMLDocument document;
   if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
-    throw InputError(source, document.ErrorLineNum() > 0 ? document.ErrorLineNum() : 1, "", xml_error_text(document));
+    throw InputError(source, document.ErrorLineNum() > 0 ? document.ErrorLineNum() : 1, "", io::xml_error_text(document.ErrorID()));
   const XMLElement* root = document.RootElement();
   if (!root) throw InputError(source, "no XML element found");
   return ShapeReader(source, options).read(*root);
