@@ -60,8 +60,12 @@ class GeojsonReader {
 
  private:
   Json parse() const {
+    // The JSON parser stops at a NUL byte: binary junk after the JSON would pass unseen.
+    if (auto line = detail::first_nul_line(text_)) throw InputError(source_, *line, "", "binary data (NUL byte), not JSON");
     try {
       return Json::parse(text_.begin(), text_.end());
+    } catch (const Json::out_of_range&) {  // a number beyond the double range, e.g. 1e400
+      throw InputError(source_, number_overflow_line(), "", "invalid JSON: a number beyond the double range");
     } catch (const Json::parse_error& error) {
       const auto position = detail::position_of(text_, error.byte > 0 ? error.byte - 1 : 0);
       std::string detail = error.what();
@@ -71,6 +75,19 @@ class GeojsonReader {
       throw InputError(source_, position.line, "",
                        "column " + std::to_string(position.column) + ": invalid JSON: " + detail);
     }
+  }
+
+  // The line of the first number with an exponent too large for a double (the parser does
+  // not say where it was).
+  int number_overflow_line() const {
+    for (std::size_t at = text_.find_first_of("eE"); at != std::string_view::npos; at = text_.find_first_of("eE", at + 1)) {
+      std::size_t digits = at + 1;
+      if (digits < text_.size() && (text_[digits] == '+' || text_[digits] == '-')) ++digits;
+      std::size_t end = digits;
+      while (end < text_.size() && text_[end] >= '0' && text_[end] <= '9') ++end;
+      if (end - digits >= 3 && at > 0 && text_[at - 1] >= '0' && text_[at - 1] <= '9') return detail::position_of(text_, at).line;
+    }
+    return 1;
   }
 
   [[noreturn]] void fail(std::size_t index, const Json& feature, const std::string& message) const {

@@ -64,15 +64,24 @@ class LinesReader {
 
  private:
   Json parse() const {
+    // The JSON parser stops at a NUL byte: binary junk after the JSON would pass unseen.
+    if (const auto nul = text_.find('\0'); nul != std::string_view::npos)
+      throw InputError(source_, line_at(nul), "", "binary data (NUL byte), not JSON");
     try {
       return Json::parse(text_.begin(), text_.end());
+    } catch (const Json::out_of_range&) {  // a number beyond the double range, e.g. 1e400
+      throw InputError(source_, std::nullopt, "", "malformed JSON: a number beyond the double range");
     } catch (const Json::parse_error& error) {
       const std::size_t at = std::min<std::size_t>(error.byte > 0 ? error.byte - 1 : 0, text_.size());
-      const int line = 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+      const int line = line_at(at);
       std::string what = error.what();
       if (const auto colon = what.rfind(": "); colon != std::string::npos) what = what.substr(colon + 2);
       throw InputError(source_, line, "", "malformed JSON: " + what);
     }
+  }
+
+  int line_at(std::size_t at) const {
+    return 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
   }
 
   [[noreturn]] void fail_top(const std::string& message) const {
