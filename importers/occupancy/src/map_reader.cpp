@@ -48,6 +48,7 @@ std::string strip_comment(const std::string& line) {
 }
 
 std::map<std::string, YamlValue> parse_flat_yaml(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw InputError(path, "is a directory, not a map YAML file");
   std::ifstream in(path);
   if (!in) throw InputError(path, "cannot open the map YAML file");
   std::map<std::string, YamlValue> values;
@@ -104,6 +105,10 @@ std::array<double, 3> parse_origin(const YamlValue& value, const std::string& pa
 
 // --- PGM ------------------------------------------------------------------------------------
 
+// The largest map read (width x height cells; docs/robustness.md): 10,000 x 10,000 cells, a
+// 500 m square at 5 cm. The pipeline keeps several values per cell.
+constexpr std::size_t kMaxMapCells = 100'000'000;
+
 struct Pgm {
   int width = 0, height = 0, maxval = 0;
   std::vector<std::uint16_t> values;  // row-major, top row first (as stored)
@@ -130,6 +135,7 @@ std::optional<long> header_integer(const std::string& data, std::size_t& pos) {
 }
 
 Pgm read_pgm(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw InputError(path, "the map image is a directory, not a PGM file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "cannot open the map image (missing or unreadable)");
   std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -146,16 +152,22 @@ Pgm read_pgm(const std::string& path) {
     throw InputError(path, std::nullopt, "header", "PGM maxval must be in 1..65535");
   Pgm pgm{static_cast<int>(*width), static_cast<int>(*height), static_cast<int>(*maxval), {}};
   const std::size_t count = static_cast<std::size_t>(pgm.width) * pgm.height;
+  if (count > kMaxMapCells)
+    throw InputError(path, std::nullopt, "header",
+                     "PGM size " + std::to_string(pgm.width) + " x " + std::to_string(pgm.height) +
+                         " is above the limit of " + std::to_string(kMaxMapCells) + " cells");
+  // Sizes are checked against the bytes present before anything is allocated: a binary pixel
+  // takes 1 or 2 bytes, a plain (P2) one at least 2 (a digit and a separator).
+  if (binary) ++pos;  // exactly one whitespace after maxval
+  const std::size_t bytes = binary ? (pgm.maxval > 255 ? 2 : 1) : 2;
+  const std::size_t available = data.size() > pos ? data.size() - pos : 0;
+  if (available + (binary ? 0 : 1) < count * bytes)
+    throw InputError(path, std::nullopt, "header",
+                     "PGM header says " + std::to_string(pgm.width) + " x " + std::to_string(pgm.height) +
+                         " cells (at least " + std::to_string(count * bytes) + " bytes) but the file holds only " +
+                         std::to_string(available) + " bytes of pixels");
   pgm.values.resize(count);
   if (binary) {
-    ++pos;  // exactly one whitespace after maxval
-    const std::size_t bytes = pgm.maxval > 255 ? 2 : 1;
-    const std::size_t available = data.size() > pos ? data.size() - pos : 0;
-    if (available < count * bytes)
-      throw InputError(path, std::nullopt, "header",
-                       "PGM header says " + std::to_string(pgm.width) + " x " + std::to_string(pgm.height) +
-                           " cells (" + std::to_string(count * bytes) + " bytes) but the file holds only " +
-                           std::to_string(available) + " bytes of pixels");
     const auto* bytes_in = reinterpret_cast<const unsigned char*>(data.data() + pos);
     for (std::size_t i = 0; i < count; ++i)
       pgm.values[i] = bytes == 2 ? static_cast<std::uint16_t>(bytes_in[2 * i] << 8 | bytes_in[2 * i + 1]) : bytes_in[i];
