@@ -40,14 +40,21 @@ std::optional<model::GeoOrigin> geo_origin(const ImportOptions& options) {
 }
 
 // The builder's part of every line kind: graph, geo-reference, report entries after the reader's.
-ImportResult build(const std::vector<SourceLine>& lines, const std::optional<model::GeoOrigin>& origin,
-                   const ImportOptions& options, ReportJson reader) {
+// The builder's own errors (no corridor left) name the input file, like the reader's.
+ImportResult build(const std::filesystem::path& input, const std::vector<SourceLine>& lines,
+                   const std::optional<model::GeoOrigin>& origin, const ImportOptions& options, ReportJson reader) {
   BuildOptions build = options.build;
   build.keep_largest_component = !options.keep_all_components;
   if (options.default_width_m) build.default_width_m = options.default_width_m;
   BuildReport report;
   ImportResult result;
-  result.graph = build_graph(lines, build, &report);
+  try {
+    result.graph = build_graph(lines, build, &report);
+  } catch (const InputError& error) {
+    if (error.source() != "lines") throw;
+    throw InputError(input.string(), error.line(), error.element(),
+                     error.message() + (lines.empty() ? " (the file has no line to import)" : ""));
+  }
   result.report = std::move(reader);
   if (origin) {
     result.graph.origin = *origin;
@@ -90,7 +97,7 @@ Importer osm_importer() {
     ReportJson reader{{"tag_filter", osm.filter.to_string()}};
     const ReportJson counts = to_json(read.report);
     for (const auto& [key, value] : counts.items()) reader[key] = value;
-    return build(read.lines, read.origin, options, std::move(reader));
+    return build(input, read.lines, read.origin, options, std::move(reader));
   };
   return importer;
 }
@@ -106,7 +113,7 @@ Importer geojson_importer() {
     if (read.report.looks_like_graph_geojson)
       throw InputError(input.string(), "a graph GeoJSON (nodes and corridors), not lines: read it as it is, e.g. "
                                        "`routegraph convert " + input.string() + " -o graph.rgx`");
-    return build(read.lines, read.origin, options, to_json(read.report));
+    return build(input, read.lines, read.origin, options, to_json(read.report));
   };
   return importer;
 }
@@ -135,7 +142,7 @@ Importer svg_importer() {
     if (!options.svg.control_points.empty() && options.svg.control_points.size() != 2)
       throw UsageError("--control: give exactly two control points (or none)");
     SvgLines read = read_svg_lines(input, options.svg);
-    return build(read.lines, read.origin, options, to_json(read));
+    return build(input, read.lines, read.origin, options, to_json(read));
   };
   return importer;
 }
@@ -155,7 +162,7 @@ Importer indoorgml_importer() {
     gml.only_level = options.indoorgml_level;
     gml.utm_zone = options.indoorgml_utm_zone;
     IndoorGmlLines read = read_indoorgml_lines(input, gml);
-    return build(read.lines, read.origin, options, to_json(read));
+    return build(input, read.lines, read.origin, options, to_json(read));
   };
   return importer;
 }
