@@ -2,6 +2,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <string>
 
 #include "readers.hpp"
 
@@ -9,6 +10,23 @@ namespace routegraph::drives::detail {
 namespace {
 
 constexpr double kDefaultNoReturnRange = 50.0;  // metres, see reader.hpp
+constexpr std::size_t kMaxBeams = 100000;       // readings (and remissions) per laser line
+
+/// What is wrong with range readings (metres), if anything: they are never negative.
+std::optional<std::string> bad_ranges(const char* what, const std::vector<double>& ranges) {
+  for (std::size_t i = 0; i < ranges.size(); ++i)
+    if (ranges[i] < 0.0) return std::string(what) + " range reading " + std::to_string(i + 1) + " is negative";
+  return std::nullopt;
+}
+
+/// The message for a reading count token that is not a count within kMaxBeams.
+std::string bad_count(const char* what, std::string_view token) {
+  std::size_t n = 0;
+  if (parse_count(token, n))
+    return std::string(what) + " declares " + std::to_string(n) + " readings, above the limit of " +
+           std::to_string(kMaxBeams);
+  return std::string(what) + " reading count is missing or not a count";
+}
 
 struct Pose {
   double t = 0.0, x = 0.0, y = 0.0, theta = 0.0;
@@ -122,6 +140,7 @@ class CarmenParser final : public LineParser {
              std::to_string(tokens.size() - 1);
     double v[7];
     if (!parse_numbers(tokens, 1, 7, v)) return std::string("ODOM field is not a finite number");
+    if (auto problem = bad_pose("ODOM", v[0], v[1], v[2])) return problem;
     odoms_.push_back(make_pose(v[6], v[0], v[1], v[2]));
     ++drive_.odom_lines;
     return std::nullopt;
@@ -130,8 +149,8 @@ class CarmenParser final : public LineParser {
   std::optional<std::string> parse_flaser(const std::vector<std::string_view>& tokens) {
     // FLASER n r_1..r_n x y theta odom_x odom_y odom_theta timestamp [hostname logger_timestamp]
     std::size_t n = 0;
-    if (tokens.size() < 2 || !parse_count(tokens[1], n) || n > 100000)
-      return std::string("FLASER reading count is missing or not a count");
+    if (tokens.size() < 2) return bad_count("FLASER", "");
+    if (!parse_count(tokens[1], n) || n > kMaxBeams) return bad_count("FLASER", tokens[1]);
     const std::size_t expected = 2 + n + 7;
     if (tokens.size() != expected && tokens.size() != expected + 2)
       return "FLASER declares " + std::to_string(n) + " readings, so it needs " +
@@ -140,9 +159,12 @@ class CarmenParser final : public LineParser {
     std::vector<double> ranges(n);
     if (!parse_numbers(tokens, 2, n, ranges.data()))
       return std::string("FLASER range reading is not a finite number");
+    if (auto problem = bad_ranges("FLASER", ranges)) return problem;
     double v[7];  // x y theta odom_x odom_y odom_theta timestamp
     if (!parse_numbers(tokens, 2 + n, 7, v))
       return std::string("FLASER pose or timestamp is not a finite number");
+    if (auto problem = bad_pose("FLASER", v[0], v[1], v[2])) return problem;
+    if (auto problem = bad_pose("FLASER odometry", v[3], v[4], v[5])) return problem;
     LaserLine laser;
     laser.pose = make_pose(v[6], v[3], v[4], v[5]);
     // Scans span 180 deg from -90 deg: beam 0 = right, beam n-1 = left.
@@ -162,9 +184,9 @@ class CarmenParser final : public LineParser {
     double head[6];  // start_angle fov angular_resolution maximum_range accuracy remission_mode
     std::size_t n = 0, m = 0;
     if (tokens.size() < 9 || !parse_numbers(tokens, 2, 6, head) || !parse_count(tokens[8], n) ||
-        n > 100000)
+        n > kMaxBeams)
       return std::string("ROBOTLASER1 header (type, angles, range, count) is malformed");
-    if (tokens.size() < 10 + n || !parse_count(tokens[9 + n], m) || m > 100000)
+    if (tokens.size() < 10 + n || !parse_count(tokens[9 + n], m) || m > kMaxBeams)
       return "ROBOTLASER1 declares " + std::to_string(n) +
              " readings but the remission count after them is missing or not a count";
     const std::size_t tail = 10 + n + m;  // first field after the remissions
@@ -175,9 +197,12 @@ class CarmenParser final : public LineParser {
     std::vector<double> ranges(n);
     if (!parse_numbers(tokens, 9, n, ranges.data()))
       return std::string("ROBOTLASER1 range reading is not a finite number");
+    if (auto problem = bad_ranges("ROBOTLASER1", ranges)) return problem;
     double v[12];  // laser pose (3), robot pose (3), tv rv fwd side turn_axis, timestamp
     if (!parse_numbers(tokens, tail, 12, v))
       return std::string("ROBOTLASER1 pose or timestamp is not a finite number");
+    if (auto problem = bad_pose("ROBOTLASER1 laser", v[0], v[1], v[2])) return problem;
+    if (auto problem = bad_pose("ROBOTLASER1 robot", v[3], v[4], v[5])) return problem;
     LaserLine laser;
     laser.pose = make_pose(v[11], v[3], v[4], v[5]);
     laser.line_max = head[3];

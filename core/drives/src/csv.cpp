@@ -60,6 +60,10 @@ class CsvParser final : public LineParser {
       bad_.report(drive_.source, number, "t, x, y and theta must be finite numbers");
       return;
     }
+    if (auto problem = bad_pose("sample", s.x, s.y, s.theta)) {
+      bad_.report(drive_.source, number, *problem);
+      return;
+    }
     if (!parse_range(fields[4], s.left) || !parse_range(fields[5], s.right)) {
       bad_.report(drive_.source, number, "left and right must be empty (no return) or positive numbers of metres");
       return;

@@ -95,6 +95,14 @@ void BadLines::report(const std::string& source, int line, const std::string& me
   if (drive_.warnings.size() < Drive::kMaxWarnings) drive_.warnings.emplace_back(error.what());
 }
 
+std::optional<std::string> bad_pose(const char* what, double x, double y, double theta) {
+  constexpr double kMaxCoordinate = 1e7, kMaxHeading = 1e4;  // metres, radians
+  if (std::abs(x) > kMaxCoordinate || std::abs(y) > kMaxCoordinate)
+    return std::string(what) + " pose is beyond 1e7 m from the origin";
+  if (std::abs(theta) > kMaxHeading) return std::string(what) + " heading is beyond 1e4 rad";
+  return std::nullopt;
+}
+
 double TimeKeeper::repair(double t) {
   if (started_ && (t == 0.0 || t < last_)) {
     ++drive_.time_repairs;

@@ -3,6 +3,7 @@
 // public: routegraph/drives/line_source.hpp).
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,6 +26,11 @@ using text::trim;
 bool parse_finite(std::string_view token, double& value);
 /// Parses the whole token as a non-negative integer.
 bool parse_count(std::string_view token, std::size_t& value);
+
+/// What is wrong with a pose read from a line (x, y in metres, theta in radians), if anything:
+/// |x| or |y| beyond 1e7 m, or |theta| beyond 1e4 rad (finite, but no drive). `what` names
+/// the message type, e.g. "ODOM".
+std::optional<std::string> bad_pose(const char* what, double x, double y, double theta);
 
 /// Applies ReadOptions::skip_bad_lines: either throws the error or records it in the drive.
 class BadLines {

@@ -23,17 +23,22 @@
 // - With ODOM lines, each ODOM sample takes the ranges of the laser line nearest in time; ties
 //   (logs with rounded or equal timestamps) go to the laser line nearest in file order.
 //   ReadOptions::max_pairing_gap_s limits the time difference.
-// - No return: a range <= 0, or >= the no-return range. That range is, in order of precedence:
+// - No return: a range of 0, or one >= the no-return range. That range is, in order of precedence:
 //   ReadOptions::no_return_range if > 0; the line's own maximum_range (ROBOTLASER1); the log's
 //   PARAM robot_front_laser_max; else 50 m. (The SICK LMS writes 81.91 for "nothing seen",
 //   the Radish logs use 50 or 81.91 with robot_front_laser_max 50; side walls of a corridor
 //   are never 50 m away.)
+// - Refused (a malformed line, see skip_bad_lines): a negative range; a pose (ODOM, FLASER laser
+//   and odometry, ROBOTLASER1 laser and robot) more than 1e7 m from the origin or with |theta|
+//   above 1e4 rad; a reading count above 100,000 ("FLASER declares N readings, above the limit
+//   of 100000"). Numbers must be finite everywhere.
 // - Time: a timestamp of 0, or one smaller than the previous line's, is replaced by the previous
 //   line's time (corrected Radish logs write 0 after every scan); counted in Drive::time_repairs.
 //
 // CSV: see write_csv in drive.hpp. Header `t,x,y,theta,left,right` required (spaces around
 // fields allowed); blank lines and lines starting with '#' ignored; left/right may be empty
-// (no return); t must not decrease; all numbers finite and ranges > 0.
+// (no return); t must not decrease; all numbers finite and ranges > 0; poses within 1e7 m of the
+// origin and |theta| <= 1e4 rad.
 #include <filesystem>
 #include <limits>
 #include <string>
