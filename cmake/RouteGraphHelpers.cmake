@@ -31,5 +31,5 @@ function(rg_add_unit_test name)
   target_compile_definitions(${name} PRIVATE
     ROUTEGRAPH_SHARED_DATA="${ROUTEGRAPH_SHARED_DATA}"
     ROUTEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;${name}")
 endfunction()

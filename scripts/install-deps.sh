@@ -7,6 +7,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libgeographiclib-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   python3-numpy
+  clang-14 libclang-rt-14-dev  # the sanitizer build (scripts/sanitize.sh) and the fuzz targets (scripts/fuzz.sh)
   libcpp-httplib-dev chromium chromium-driver python3-selenium  # routegraph edit and its browser test
 )
 sudo_cmd=()
