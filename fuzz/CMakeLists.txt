@@ -1,0 +1,21 @@
+# libFuzzer targets, one per reader and one for the topology builder (README.md). Built only
+# with -DROUTEGRAPH_FUZZ=ON and clang; run with scripts/fuzz.sh.
+function(rg_fuzz_target name)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE ${ARGN})
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+rg_fuzz_target(native_xml routegraph::io)
+rg_fuzz_target(graph_geojson routegraph::io)
+rg_fuzz_target(geojson_lines routegraph::importers_geojson)
+rg_fuzz_target(osm_xml routegraph::importers_osm)
+rg_fuzz_target(osm_gzip routegraph::importers_osm)
+rg_fuzz_target(svg_lines routegraph::importers_svg)
+rg_fuzz_target(wall_plan routegraph::importers_walls routegraph::importers_svg)
+rg_fuzz_target(indoorgml routegraph::importers_indoorgml)
+rg_fuzz_target(map_yaml routegraph::importers_occupancy)
+rg_fuzz_target(map_pgm routegraph::importers_occupancy)
+rg_fuzz_target(carmen routegraph::drives)
+rg_fuzz_target(csv_drive routegraph::drives)
+rg_fuzz_target(topology_builder routegraph::importers_polylines)

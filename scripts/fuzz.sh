@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Fuzzes every reader and the topology builder for a bounded time each (docs/robustness.md).
+#
+#   scripts/fuzz.sh [SECONDS] [TARGET...]     default 60 s per target, every target
+#
+# Builds the libFuzzer targets (fuzz/, clang-14, ASan + UBSan) in build-fuzz, seeds each
+# target's corpus from the fixtures (tests/) and ../shared/data, and runs the targets one at a
+# time under `nice -n 19` (the CPU is shared). Corpora grow in build-fuzz/corpus/TARGET;
+# crashes, timeouts (10 s per input) and out-of-memory inputs (2 GB) land in
+# build-fuzz/findings/TARGET/ and make the script exit 1. One summary line per target:
+# executions, seconds, findings.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+shift || true
+build=${ROUTEGRAPH_FUZZ_BUILD_DIR:-build-fuzz}
+shared=${ROUTEGRAPH_SHARED_DATA:-../shared/data}
+all=(native_xml graph_geojson geojson_lines osm_xml osm_gzip svg_lines wall_plan indoorgml map_yaml map_pgm carmen csv_drive topology_builder)
+targets=("$@")
+[[ ${#targets[@]} -gt 0 ]] || targets=("${all[@]}")
+
+CXX=${CXX:-clang++-14} cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+  -DROUTEGRAPH_FUZZ=ON -DROUTEGRAPH_SANITIZE=address,undefined -DROUTEGRAPH_BUILD_TESTS=OFF \
+  -DROUTEGRAPH_BUILD_BENCH=OFF -DROUTEGRAPH_BUILD_EXAMPLES=OFF >/dev/null
+nice -n 10 cmake --build "$build" -j "$(nproc)" --target "${targets[@]/#/fuzz_}"
+
+# Seeds: files of the kind the target reads, below 256 KB (libFuzzer mutates small inputs best).
+seeds_of() {
+  case $1 in
+    native_xml) find graphs tests -name '*.rgx' ;;
+    graph_geojson) find tests -name '*.geojson' -path '*graph*'; find tests/cli -name '*.geojson' ;;
+    geojson_lines) find tests -name '*.geojson'; find "$shared" -name '*.geojson' 2>/dev/null ;;
+    osm_xml) find tests -name '*.osm'; find "$shared" -name '*.osm' 2>/dev/null ;;
+    osm_gzip) find tests "$shared" -name '*.osm.gz' 2>/dev/null ;;
+    svg_lines | wall_plan) find tests -name '*.svg' -not -path '*/expected*' ;;
+    indoorgml) find tests "$shared" -name '*.gml' 2>/dev/null ;;
+    map_yaml) find tests "$shared" -name '*.yaml' 2>/dev/null ;;
+    map_pgm) find tests "$shared" -name '*.pgm' 2>/dev/null ;;
+    carmen) find tests "$shared" \( -name '*.log' -o -name '*.clf' \) 2>/dev/null ;;
+    csv_drive) find tests -name '*.csv' ;;
+    topology_builder) ;;
+  esac
+}
+
+status=0
+for target in "${targets[@]}"; do
+  corpus=$build/corpus/$target
+  seeds=$build/seeds/$target
+  findings=$build/findings/$target
+  mkdir -p "$corpus" "$seeds" "$findings"
+  seeds_of "$target" | while read -r f; do
+    [[ -f $f && $(stat -c %s "$f") -le 262144 ]] && cp "$f" "$seeds/$(echo "$f" | tr '/' '_')"
+  done
+  [[ -n $(ls -A "$seeds") ]] || printf 'seed' > "$seeds/empty"
+  log=$build/fuzz-$target.log
+  nice -n 19 "$build/fuzz/fuzz_$target" "$corpus" "$seeds" -max_total_time="$seconds" -timeout=10 \
+    -rss_limit_mb=2048 -max_len=65536 -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1 || true
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+  found=$(find "$findings" -type f | wc -l)
+  echo "$target: $execs executions in ${seconds} s, $found finding(s) (log $log)"
+  [[ $found == 0 ]] || status=1
+done
+rm -rf /tmp/routegraph-fuzz-*
+exit $status
