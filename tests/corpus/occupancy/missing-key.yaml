@@ -1,0 +1,2 @@
+image: x.pgm
+origin: [0.0, 0.0, 0.0]
