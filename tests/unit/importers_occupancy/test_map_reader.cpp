@@ -77,8 +77,16 @@ TEST(OccupancyMapReader, PgmHeaderLargerThanTheData) {
   const auto folder = MapWriter::folder_for("short");
   const std::string yaml = write_pgm(folder, "P5\n100 100\n255\n" + std::string(50, '\xfe'));
   EXPECT_THAT(read_error(yaml), AllOf(HasSubstr("m.pgm"), HasSubstr("100 x 100"), HasSubstr("only 50 bytes")));
+  // Plain pixels take at least 2 bytes each: refused before anything is allocated.
   const std::string ascii = write_pgm(folder, "P2\n3 3\n255\n1 2 3\n");
-  EXPECT_THAT(read_error(ascii), AllOf(HasSubstr("m.pgm"), HasSubstr("9 pixels"), HasSubstr("only 3")));
+  EXPECT_THAT(read_error(ascii), AllOf(HasSubstr("m.pgm"), HasSubstr("3 x 3"), HasSubstr("only 7 bytes")));
+  const std::string padded = write_pgm(folder, "P2\n3 3\n255\n1 2 3" + std::string(20, ' ') + "\n");
+  EXPECT_THAT(read_error(padded), AllOf(HasSubstr("m.pgm"), HasSubstr("9 pixels"), HasSubstr("only 3")));
+  // A header of 20000 x 20000 in a small file, and one above the cell limit.
+  const std::string huge = write_pgm(folder, "P5\n20000 20000\n255\n" + std::string(1000, '\xfe'));
+  EXPECT_THAT(read_error(huge), AllOf(HasSubstr("20000 x 20000"), HasSubstr("only 1000 bytes")));
+  const std::string above = write_pgm(folder, "P5\n100000 100000\n255\n" + std::string(1000, '\xfe'));
+  EXPECT_THAT(read_error(above), HasSubstr("above the limit of 100000000 cells"));
 }
 
 TEST(OccupancyMapReader, PgmValueAboveMaxvalAndBadMagic) {
