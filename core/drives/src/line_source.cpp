@@ -96,9 +96,9 @@ void BadLines::report(const std::string& source, int line, const std::string& me
 }
 
 std::optional<std::string> bad_pose(const char* what, double x, double y, double theta) {
-  constexpr double kMaxCoordinate = 1e7, kMaxHeading = 1e4;  // metres, radians
+  constexpr double kMaxCoordinate = 1e9, kMaxHeading = 1e4;  // metres (validation refuses beyond 1e7), radians
   if (std::abs(x) > kMaxCoordinate || std::abs(y) > kMaxCoordinate)
-    return std::string(what) + " pose is beyond 1e7 m from the origin";
+    return std::string(what) + " pose is beyond 1e9 m from the origin";
   if (std::abs(theta) > kMaxHeading) return std::string(what) + " heading is beyond 1e4 rad";
   return std::nullopt;
 }

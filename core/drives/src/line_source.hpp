@@ -28,7 +28,7 @@ bool parse_finite(std::string_view token, double& value);
 bool parse_count(std::string_view token, std::size_t& value);
 
 /// What is wrong with a pose read from a line (x, y in metres, theta in radians), if anything:
-/// |x| or |y| beyond 1e7 m, or |theta| beyond 1e4 rad (finite, but no drive). `what` names
+/// |x| or |y| beyond 1e9 m (validation refuses graphs beyond 1e7 m), or |theta| beyond 1e4 rad (finite, but no drive). `what` names
 /// the message type, e.g. "ODOM".
 std::optional<std::string> bad_pose(const char* what, double x, double y, double theta);
 

@@ -82,9 +82,12 @@ TEST(OccupancyMapReader, PgmHeaderLargerThanTheData) {
   EXPECT_THAT(read_error(ascii), AllOf(HasSubstr("m.pgm"), HasSubstr("3 x 3"), HasSubstr("only 7 bytes")));
   const std::string padded = write_pgm(folder, "P2\n3 3\n255\n1 2 3" + std::string(20, ' ') + "\n");
   EXPECT_THAT(read_error(padded), AllOf(HasSubstr("m.pgm"), HasSubstr("9 pixels"), HasSubstr("only 3")));
-  // A header of 20000 x 20000 in a small file, and one above the cell limit.
-  const std::string huge = write_pgm(folder, "P5\n20000 20000\n255\n" + std::string(1000, '\xfe'));
-  EXPECT_THAT(read_error(huge), AllOf(HasSubstr("20000 x 20000"), HasSubstr("only 1000 bytes")));
+  // A header of 5000 x 5000 in a small file (refused before 25 MB are allocated), and headers
+  // above the cell limit (20000 x 20000: 400 million cells).
+  const std::string huge = write_pgm(folder, "P5\n5000 5000\n255\n" + std::string(1000, '\xfe'));
+  EXPECT_THAT(read_error(huge), AllOf(HasSubstr("5000 x 5000"), HasSubstr("only 1000 bytes")));
+  const std::string wide = write_pgm(folder, "P5\n20000 20000\n255\n" + std::string(1000, '\xfe'));
+  EXPECT_THAT(read_error(wide), HasSubstr("above the limit of 100000000 cells"));
   const std::string above = write_pgm(folder, "P5\n100000 100000\n255\n" + std::string(1000, '\xfe'));
   EXPECT_THAT(read_error(above), HasSubstr("above the limit of 100000000 cells"));
 }

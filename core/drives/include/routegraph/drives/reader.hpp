@@ -29,7 +29,7 @@
 //   the Radish logs use 50 or 81.91 with robot_front_laser_max 50; side walls of a corridor
 //   are never 50 m away.)
 // - Refused (a malformed line, see skip_bad_lines): a negative range; a pose (ODOM, FLASER laser
-//   and odometry, ROBOTLASER1 laser and robot) more than 1e7 m from the origin or with |theta|
+//   and odometry, ROBOTLASER1 laser and robot) more than 1e9 m from the origin or with |theta|
 //   above 1e4 rad; a reading count above 100,000 ("FLASER declares N readings, above the limit
 //   of 100000"). Numbers must be finite everywhere.
 // - Time: a timestamp of 0, or one smaller than the previous line's, is replaced by the previous
@@ -37,7 +37,7 @@
 //
 // CSV: see write_csv in drive.hpp. Header `t,x,y,theta,left,right` required (spaces around
 // fields allowed); blank lines and lines starting with '#' ignored; left/right may be empty
-// (no return); t must not decrease; all numbers finite and ranges > 0; poses within 1e7 m of the
+// (no return); t must not decrease; all numbers finite and ranges > 0; poses within 1e9 m of the
 // origin and |theta| <= 1e4 rad.
 #include <filesystem>
 #include <limits>
