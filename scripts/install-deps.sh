@@ -9,6 +9,7 @@ packages=(
   python3-numpy
   libyaml-cpp-dev                          # core/interop: reads Open-RMF nav graphs as the fleet adapter does
   python3-networkx python3-osmnx           # tests/interop: OSMnx and networkx load the GraphML and node-link exports
+  clang-14 libclang-rt-14-dev  # the sanitizer build (scripts/sanitize.sh) and the fuzz targets (scripts/fuzz.sh)
   libcpp-httplib-dev chromium chromium-driver python3-selenium  # routegraph edit and its browser test
 )
 sudo_cmd=()

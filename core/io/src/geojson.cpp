@@ -40,6 +40,8 @@ class GeojsonReader {
 
   model::Graph read() {
     if (detail::is_blank(text_)) throw InputError(source_, 1, "", "empty file, expected a GeoJSON FeatureCollection");
+    // The JSON parser stops at a NUL byte: binary junk after the JSON would pass unseen.
+    if (auto line = detail::first_nul_line(text_)) throw InputError(source_, *line, "", "binary data (NUL byte), not JSON");
     detail::JsonStreamResult stream = detail::stream_json_array(
         text_, "features", [&](Json& feature, std::size_t index) { read_feature(feature, index); });
     if (stream.syntax_error) throw syntax_error(*stream.syntax_error);
@@ -75,6 +77,9 @@ class GeojsonReader {
 
   InputError syntax_error(const detail::JsonSyntaxError& error) const {
     const auto position = detail::position_of(text_, error.byte > 0 ? error.byte - 1 : 0);
+    // A number beyond the double range, e.g. 1e400 (nlohmann's out_of_range.406).
+    if (error.message.find("out_of_range.406") != std::string::npos)
+      return InputError(source_, position.line, "", "invalid JSON: a number beyond the double range");
     std::string detail = error.message;
     // nlohmann prefixes "[json.exception...] parse error at line L, column C: "; keep the rest.
     if (auto column = detail.find("column "); column != std::string::npos)
