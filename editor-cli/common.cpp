@@ -135,18 +135,6 @@ std::string counted(std::size_t count, const std::string& noun) {
   return std::to_string(count) + " " + noun + (count == 1 ? "" : "s");
 }
 
-namespace {
-// The values' syntax is the import registry's (option_text.hpp), its errors are usage errors here.
-template <typename Parse>
-auto as_usage(Parse parse) {
-  try {
-    return parse();
-  } catch (const routegraph::UsageError& e) {
-    throw UsageError(e.what());
-  }
-}
-}  // namespace
-
 double parse_number(const std::string& text, const std::string& what) {
   try {  // the model's reading, shared with `set` and the editor's API
     return model::parse_finite(text, what);
@@ -173,11 +161,11 @@ std::vector<std::string> split_commas(const std::string& text) { return importer
 
 std::vector<double> parse_latlon(const std::string& text, const std::string& what, const std::string& form,
                                  std::size_t extra) {
-  return as_usage([&] { return importers::parse_latlon(text, what, form, extra); });
+  return importers::parse_latlon(text, what, form, extra);  // the import registry's syntax
 }
 
 model::Vec2 parse_xy(const std::string& text, const std::string& what) {
-  return as_usage([&] { return importers::parse_xy(text, what); });
+  return importers::parse_xy(text, what);
 }
 
 }  // namespace routegraph::cli

@@ -22,11 +22,8 @@ inline constexpr int kExitOk = 0;       ///< success, and no error-level issue
 inline constexpr int kExitFailure = 1;  ///< error-level issues found, or the run failed
 inline constexpr int kExitUsage = 2;    ///< bad command line: parse error, bad value or extension
 
-/// A command line that parsed but makes no sense (bad value, wrong word): exit code 2.
-class UsageError : public routegraph::Error {
- public:
-  using Error::Error;
-};
+// A command line that parsed but makes no sense (bad value, wrong word) throws
+// routegraph::UsageError (routegraph/error.hpp): exit code 2.
 
 /// Global state of one run.
 struct Context {

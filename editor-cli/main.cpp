@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
     for (const Registration& command : commands)
       if (command.app->parsed()) return command.run();
     return fail(kExitUsage, "no command given");
-  } catch (const UsageError& e) {
+  } catch (const routegraph::UsageError& e) {
     return fail(kExitUsage, e.what());
   } catch (const std::exception& e) {  // routegraph::Error and everything else
     return fail(kExitFailure, e.what());

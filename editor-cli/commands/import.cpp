@@ -154,7 +154,7 @@ int run_import(ImportState& state, const Context& context) {
 
   Progress progress(context.quiet, (importer.name == "osm" ? "reading " : "importing ") + state.input, 1000);
   state.options.progress = [&](double fraction) { progress.update(static_cast<std::size_t>(1000 * fraction)); };
-  importers::ImportResult imported = importer.run(state.input, state.options);
+  importers::ImportResult imported = importers::import_file(importer.name, state.input, state.options);
   progress.finish();
   for (const std::string& line : imported.notes) note(context, line);
 
@@ -204,13 +204,7 @@ Registration register_import(CLI::App& app, const Context& context) {
         import.add_option("-o,--output", state.output)->group("");
         for (const Importer& importer : importers::importers()) add_kind(import, state, importer);
       },
-      [](ImportState& state, const Context& context) {
-        try {
-          return run_import(state, context);
-        } catch (const routegraph::UsageError& e) {  // the registry's: bad option text or combination
-          throw UsageError(e.what());
-        }
-      });
+      [](ImportState& state, const Context& context) { return run_import(state, context); });
 }
 
 }  // namespace routegraph::cli

@@ -2,4 +2,4 @@
 rg_add_module(importers_trajectory
   SOURCES src/legs.cpp src/planar_builder.cpp src/cleanup.cpp src/trajectory.cpp
   PUBLIC_DEPS routegraph::model routegraph::drives routegraph::corners
-  PRIVATE_DEPS routegraph::geometry)
+  PRIVATE_DEPS routegraph::importers_polylines)

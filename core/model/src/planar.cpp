@@ -20,4 +20,16 @@ double wrap_angle(double radians) {
   return a;
 }
 
+PolylinePoint nearest_on_polyline(const Vec2& p, const std::vector<Vec2>& line) {
+  PolylinePoint best;
+  double walked = 0.0;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const double length = (line[i + 1] - line[i]).norm();
+    const SegmentPoint at = nearest_on_segment(p, line[i], line[i + 1]);
+    if (at.distance < best.distance) best = {at.distance, walked + at.t * length, i, at.point};
+    walked += length;
+  }
+  return best;
+}
+
 }  // namespace routegraph::model

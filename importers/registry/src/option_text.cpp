@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "routegraph/usage_error.hpp"
+#include "routegraph/error.hpp"
 #include "routegraph/geo/local_frame.hpp"
 #include "routegraph/model/edit.hpp"
 

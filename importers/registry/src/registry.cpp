@@ -6,7 +6,8 @@
 #include <charconv>
 
 #include "internal.hpp"
-#include "routegraph/usage_error.hpp"
+#include "routegraph/importers/registry/report_json.hpp"
+#include "routegraph/error.hpp"
 #include "routegraph/importers/registry/option_text.hpp"
 
 namespace routegraph::importers {
@@ -118,7 +119,12 @@ std::string default_text(const OptionSpec& option) {
 ImportResult import_file(std::string_view kind, const std::filesystem::path& input, const ImportOptions& options) {
   const Importer* importer = find_importer(kind);
   if (!importer) throw UsageError("unknown import kind '" + std::string(kind) + "' (known: " + importer_names() + ")");
-  return importer->run(input, options);
+  ImportResult result = importer->run(input, options);
+  if (options.stages.empty()) return result;
+  std::vector<StageRecord> records;
+  result.graph = run_pipeline(std::move(result.graph), options.stages, &records);
+  result.report["stages"] = to_json(records);
+  return result;
 }
 
 }  // namespace routegraph::importers

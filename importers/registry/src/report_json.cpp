@@ -103,4 +103,15 @@ ReportJson to_json(const TrajectoryReport& r) {
           {"measured_widths", r.measured_widths}};
 }
 
+ReportJson to_json(const std::vector<StageRecord>& records) {
+  ReportJson json = ReportJson::array();
+  for (const StageRecord& r : records)
+    json.push_back({{"stage", r.name},
+                    {"nodes_before", r.nodes_before},
+                    {"nodes_after", r.nodes_after},
+                    {"corridors_before", r.corridors_before},
+                    {"corridors_after", r.corridors_after}});
+  return json;
+}
+
 }  // namespace routegraph::importers

@@ -2,7 +2,7 @@
 // (importers/trajectory).
 #include "internal.hpp"
 #include "routegraph/drives/reader.hpp"
-#include "routegraph/usage_error.hpp"
+#include "routegraph/error.hpp"
 #include "routegraph/importers/registry/report_json.hpp"
 
 namespace routegraph::importers::detail {

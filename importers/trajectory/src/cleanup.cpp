@@ -3,7 +3,6 @@
 #include <numeric>
 
 #include "planar_builder.hpp"
-#include "routegraph/model/disjoint_sets.hpp"
 
 namespace routegraph::importers::detail {
 namespace {
@@ -104,29 +103,9 @@ bool remove_short_corridors(PlanarGraph& graph, double min_length, bool contract
   return changed;
 }
 
-std::size_t keep_largest_component(PlanarGraph& graph) {
-  const std::size_t count = graph.nodes().size();
-  model::DisjointSets sets(count);
-  const auto root = [&](std::size_t n) { return sets.find(n); };
-  for (const PlanarCorridor& c : graph.corridors())
-    if (c.alive) sets.unite(c.a, c.b);
-  std::vector<std::size_t> size(count, 0);
-  for (std::size_t n = 0; n < count; ++n)
-    if (graph.nodes()[n].alive) ++size[root(n)];
-  const std::size_t largest = static_cast<std::size_t>(std::max_element(size.begin(), size.end()) - size.begin());
-  std::size_t dropped = 0;
-  for (std::size_t n = 0; n < count; ++n) {
-    if (graph.nodes()[n].alive && root(n) != largest) {
-      graph.kill_node(n);
-      ++dropped;
-    }
-  }
-  return dropped;
-}
-
 }  // namespace
 
-std::size_t clean_up(PlanarGraph& graph, const CleanUpPasses& passes) {
+void clean_up(PlanarGraph& graph, const CleanUpPasses& passes) {
   for (int round = 0; round < kMaxRounds; ++round) {
     bool changed = merge_close_nodes(graph);
     if (passes.route_through_nodes) changed |= route_through_nodes(graph);
@@ -134,7 +113,6 @@ std::size_t clean_up(PlanarGraph& graph, const CleanUpPasses& passes) {
     changed |= remove_short_corridors(graph, passes.min_length, passes.contract_short_corridors);
     if (!changed) break;
   }
-  return graph.nodes().empty() ? 0 : keep_largest_component(graph);
 }
 
 }  // namespace routegraph::importers::detail

@@ -94,9 +94,8 @@ struct CleanUpPasses {
 };
 
 /// Step 3: merges close nodes, drops dead-end stubs shorter than min_length and runs the
-/// selected passes until nothing changes; then keeps
-/// the largest connected component. Returns how many nodes were dropped with smaller
-/// components.
-std::size_t clean_up(PlanarGraph& graph, const CleanUpPasses& passes);
+/// selected passes until nothing changes. (The largest component is kept afterwards, on the
+/// route graph: importers::keep_largest_component.)
+void clean_up(PlanarGraph& graph, const CleanUpPasses& passes);
 
 }  // namespace routegraph::importers::detail

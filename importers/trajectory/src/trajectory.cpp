@@ -1,5 +1,6 @@
 // import_trajectory: legs (legs.cpp) -> planar graph (planar_builder.cpp, cleanup.cpp) ->
-// route graph with bend geometry, widths and provenance (here).
+// route graph -> keep_largest_component (importers/polylines stages.hpp) -> bend geometry,
+// widths and provenance (here).
 #include "routegraph/importers/trajectory.hpp"
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include "legs.hpp"
 #include "planar_builder.hpp"
 #include "routegraph/error.hpp"
+#include "routegraph/importers/stages.hpp"
 
 namespace routegraph::importers {
 namespace {
@@ -38,23 +40,42 @@ void check_options(const TrajectoryOptions& o) {
     throw ContractError("TrajectoryOptions::max_parallel_deg must be in (0, 90)");
 }
 
-// A final corridor: a chain of planar nodes, the ends are route-graph nodes, the inner ones
-// gentle bends (geometry).
+// The cleaned planar graph as a route graph of straight corridors: node k is planar node k's
+// position under the id "<k>" (planar numbers, for the renumbering at the end), corridors
+// "<a>-<b>"; nodes without corridors are left out.
+model::Graph straight_graph(const PlanarGraph& planar) {
+  model::Graph graph;
+  std::vector<char> used(planar.nodes().size(), 0);
+  for (const auto& c : planar.corridors())
+    if (c.alive) used[c.a] = used[c.b] = 1;
+  for (std::size_t n = 0; n < planar.nodes().size(); ++n)
+    if (used[n]) graph.nodes.push_back({std::to_string(n), std::nullopt, planar.position(n), std::nullopt});
+  for (const auto& c : planar.corridors())
+    if (c.alive) graph.corridors.push_back({std::to_string(c.a) + "-" + std::to_string(c.b), std::to_string(c.a), std::to_string(c.b)});
+  return graph;
+}
+
+// A final corridor: a chain of nodes (indices into the straight graph), the ends are
+// route-graph nodes, the inner ones gentle bends (geometry).
 struct Chain {
   std::vector<std::size_t> nodes;
   bool alive = true;
 };
 
 // Degree-2 nodes bending by less than min_corner_deg become geometry of one corridor, unless
-// that would join a node to itself or duplicate a corridor.
-std::vector<Chain> chains_with_bends(const PlanarGraph& graph, double min_corner_deg) {
+// that would join a node to itself or duplicate a corridor. The turn is the local one, at the
+// node between its neighbours along the chains (not the chord's, as importers::straighten).
+std::vector<Chain> chains_with_bends(const model::Graph& graph, double min_corner_deg) {
+  std::map<std::string, std::size_t> index;
+  for (std::size_t n = 0; n < graph.nodes.size(); ++n) index[graph.nodes[n].id] = n;
+  const auto position = [&](std::size_t n) { return graph.nodes[n].position; };
   std::vector<Chain> chains;
   std::map<std::size_t, std::vector<std::size_t>> at;  // node -> chains ending there
-  for (const auto& c : graph.corridors()) {
-    if (!c.alive) continue;
-    chains.push_back({{c.a, c.b}, true});
-    at[c.a].push_back(chains.size() - 1);
-    at[c.b].push_back(chains.size() - 1);
+  for (const model::Corridor& c : graph.corridors) {
+    const std::size_t a = index.at(c.from), b = index.at(c.to);
+    chains.push_back({{a, b}, true});
+    at[a].push_back(chains.size() - 1);
+    at[b].push_back(chains.size() - 1);
   }
   auto joined = [&](std::size_t u, std::size_t v) {
     for (std::size_t k : at[u]) {
@@ -69,8 +90,8 @@ std::vector<Chain> chains_with_bends(const PlanarGraph& graph, double min_corner
     std::vector<std::size_t> in = chains[ends[0]].nodes, out = chains[ends[1]].nodes;
     if (in.back() != node) std::reverse(in.begin(), in.end());
     if (out.front() != node) std::reverse(out.begin(), out.end());
-    const Vec2 here = graph.position(node);
-    const double turn = model::turn_deg(here - graph.position(in[in.size() - 2]), graph.position(out[1]) - here);
+    const Vec2 here = position(node);
+    const double turn = model::turn_deg(here - position(in[in.size() - 2]), position(out[1]) - here);
     if (turn >= min_corner_deg || in.front() == out.back() || joined(in.front(), out.back())) continue;
     in.insert(in.end(), out.begin() + 1, out.end());
     for (std::size_t k : ends) chains[k].alive = false;
@@ -87,22 +108,17 @@ std::vector<Chain> chains_with_bends(const PlanarGraph& graph, double min_corner
 // nearest to the decimal, so files show "12.026", not "12.026000000000002".
 double round_to(double value, double per_unit) { return std::round(value * per_unit) / per_unit; }
 
-// Where along a polyline a point lies: the nearest segment's distance and the arc offset.
+// Where along a polyline a point lies: the nearest segment's distance, the arc offset and the
+// segment's direction.
 struct Placement {
   double distance = 0.0, offset = 0.0;
   Vec2 direction{1.0, 0.0};
 };
 Placement place(const Vec2& p, const std::vector<Vec2>& line) {
-  Placement best{1e300, 0.0, {1.0, 0.0}};
-  double walked = 0.0;
-  for (std::size_t k = 0; k + 1 < line.size(); ++k) {
-    const Vec2 a = line[k], b = line[k + 1];
-    const double s = model::project_param(p, a, b), d = (p - (a + s * (b - a))).norm();
-    const double length = (b - a).norm();
-    if (d < best.distance) best = {d, walked + s * length, (b - a) / std::max(length, 1e-12)};
-    walked += length;
-  }
-  return best;
+  const model::PolylinePoint at = model::nearest_on_polyline(p, line);
+  if (at.segment + 1 >= line.size()) return {at.distance, at.offset, {1.0, 0.0}};
+  const Vec2 d = line[at.segment + 1] - line[at.segment];
+  return {at.distance, at.offset, d / std::max(d.norm(), 1e-12)};
 }
 
 std::string file_name_of(const std::string& source) {
@@ -194,20 +210,27 @@ model::Graph import_trajectory(const drives::Drive& truth, const TrajectoryOptio
   passes.min_length = options.min_length_m;
   passes.route_through_nodes = passes.node_every_crossing = passes.contract_short_corridors =
       options.corners == TrajectoryCorners::simplify;
-  const std::size_t dropped = detail::clean_up(planar, passes);
-  const std::vector<Chain> chains = chains_with_bends(planar, options.min_corner_deg);
+  detail::clean_up(planar, passes);
+  // The route-graph stages (importers/polylines stages.hpp), then the bends into geometry.
+  const model::Graph straight = straight_graph(planar);
+  const model::Graph largest = keep_largest_component(straight);
+  const std::size_t dropped = straight.nodes.size() - largest.nodes.size();
+  const std::vector<Chain> chains = chains_with_bends(largest, options.min_corner_deg);
   if (chains.empty())
     throw InputError(truth.source, "the drive does not move far enough for a corridor of " +
                                        std::to_string(options.min_length_m) + " m");
 
   model::Graph graph;
   graph.name = options.graph_name.empty() ? file_name_of(truth.source) : options.graph_name;
-  std::map<std::size_t, std::string> ids;  // planar node -> id, in creation (first visit) order
+  std::map<std::size_t, std::string> ids;  // node of `largest` -> id, in creation (first visit) order
   for (const Chain& chain : chains) ids[chain.nodes.front()], ids[chain.nodes.back()];
-  for (auto& [planar_node, id] : ids) {
+  const auto rounded = [&](std::size_t n) {
+    const Vec2 p = largest.nodes[n].position;
+    return Vec2(round_to(p.x(), 1000), round_to(p.y(), 1000));
+  };
+  for (auto& [node, id] : ids) {
     id = "n" + std::to_string(graph.nodes.size() + 1);
-    const Vec2 p = planar.position(planar_node);
-    graph.nodes.push_back({id, std::nullopt, Vec2(round_to(p.x(), 1000), round_to(p.y(), 1000)), std::nullopt});
+    graph.nodes.push_back({id, std::nullopt, rounded(node), std::nullopt});
   }
   for (Chain chain : chains) {
     if (chain.nodes.front() > chain.nodes.back()) std::reverse(chain.nodes.begin(), chain.nodes.end());
@@ -215,12 +238,8 @@ model::Graph import_trajectory(const drives::Drive& truth, const TrajectoryOptio
     corridor.from = ids[chain.nodes.front()];
     corridor.to = ids[chain.nodes.back()];
     corridor.id = corridor.from + "-" + corridor.to;
-    if (chain.nodes.size() > 2) {
-      for (std::size_t n : chain.nodes) {
-        const Vec2 p = planar.position(n);
-        corridor.geometry.emplace_back(round_to(p.x(), 1000), round_to(p.y(), 1000));
-      }
-    }
+    if (chain.nodes.size() > 2)
+      for (std::size_t n : chain.nodes) corridor.geometry.push_back(rounded(n));
     graph.corridors.push_back(std::move(corridor));
   }
   std::sort(graph.corridors.begin(), graph.corridors.end(), [](const model::Corridor& x, const model::Corridor& y) {

@@ -6,7 +6,7 @@
 #include <set>
 #include <sstream>
 
-#include "routegraph/usage_error.hpp"
+#include "routegraph/error.hpp"
 #include "routegraph/importers/osm.hpp"
 #include "routegraph/importers/polylines.hpp"
 #include "routegraph/importers/registry/registry.hpp"
@@ -81,7 +81,7 @@ TEST(Registry, ParsedOptionsRefuseBadTextAsUsageErrors) {
 TEST(Registry, OneCallImportsAsTheStagesByHand) {
   const std::filesystem::path osm = kSource / "tests/cli/import/okay-osm-campus-paths/paths.osm";
   const ImportResult result = import_file("osm", osm);
-  const OsmImport read = read_osm(osm);
+  const OsmLines read = read_osm_lines(osm);
   BuildReport report;
   const model::Graph by_hand = build_graph(read.lines, {}, &report);
   ASSERT_EQ(result.graph.nodes.size(), by_hand.nodes.size());
@@ -95,6 +95,29 @@ TEST(Registry, OneCallImportsAsTheStagesByHand) {
   ImportOptions named;
   named.graph_name = "campus";
   EXPECT_EQ(import_file("osm", osm, named).graph.name, "campus");
+}
+
+// ImportOptions::stages run on the graph of any kind, the same list for every kind.
+TEST(Registry, StagesRunAfterAnyKindAndAreReported) {
+  ImportOptions options;
+  options.stages = {{"drop_fragments", [](const model::Graph& g) { return drop_fragments(g, {1000.0}); }},
+                    {"keep_largest_component", [](const model::Graph& g) { return keep_largest_component(g); }}};
+  for (const auto& [kind, input] : {std::pair<std::string, std::string>{"osm", "okay-osm-campus-paths/paths.osm"},
+                                    {"occupancy", "okay-occupancy-plus/plus.yaml"},
+                                    {"walls", "okay-walls-rooms/plan.svg"}}) {
+    const std::filesystem::path path = kSource / "tests/cli/import" / input;
+    const ImportResult plain = import_file(kind, path);
+    const ImportResult staged = import_file(kind, path, options);
+    EXPECT_FALSE(plain.report.contains("stages")) << kind;
+    ASSERT_TRUE(staged.report.contains("stages")) << kind;
+    ASSERT_EQ(staged.report["stages"].size(), 2u) << kind;
+    EXPECT_EQ(staged.report["stages"][0]["stage"], "drop_fragments");
+    EXPECT_EQ(staged.report["stages"][0]["corridors_before"], plain.graph.corridors.size()) << kind;
+    EXPECT_EQ(staged.report["stages"][1]["corridors_after"], staged.graph.corridors.size()) << kind;
+    EXPECT_LT(staged.graph.corridors.size(), plain.graph.corridors.size()) << kind;  // 1 km dead ends: all of them
+    EXPECT_EQ(staged.graph.name, plain.graph.name);
+    EXPECT_EQ(staged.graph.origin.has_value(), plain.graph.origin.has_value());
+  }
 }
 
 // docs/man/routegraph-import.md documents every option of every kind with the default the

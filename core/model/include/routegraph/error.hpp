@@ -41,4 +41,12 @@ class ContractError : public Error {
   using Error::Error;
 };
 
+/// A caller asked for something that makes no sense: a bad option value, an option of another
+/// import kind, an unknown name. Libraries that read options throw it (importers/registry); the
+/// command-line tool exits with status 2 for it.
+class UsageError : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace routegraph

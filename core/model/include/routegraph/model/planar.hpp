@@ -8,8 +8,11 @@
 // NaN from a division; non-finite input gives non-finite output.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <limits>
 #include <numbers>
 #include <optional>
+#include <vector>
 
 #include "routegraph/model/graph.hpp"
 
@@ -56,6 +59,30 @@ inline Vec2 project_onto_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
 inline double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
   return (p - project_onto_segment(p, a, b)).norm();
 }
+
+/// The point of a segment nearest to a point: its parameter, the point and the distance.
+struct SegmentPoint {
+  double t = 0.0;          ///< [0, 1] along a-b (project_param)
+  Vec2 point{0.0, 0.0};    ///< a + t (b - a)
+  double distance = 0.0;   ///< metres from p to point
+};
+inline SegmentPoint nearest_on_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const double t = project_param(p, a, b);
+  const Vec2 q = a + t * (b - a);
+  return {t, q, (p - q).norm()};
+}
+
+/// The point of a polyline nearest to a point (the one projection of a point onto a corridor
+/// line: localization's view, evaluation's truth placement, the trajectory importer's widths).
+struct PolylinePoint {
+  double distance = std::numeric_limits<double>::infinity();  ///< metres; infinity: no segment
+  double offset = 0.0;     ///< metres along the polyline from its first point
+  std::size_t segment = 0; ///< index of the nearest segment (line[segment] - line[segment + 1])
+  Vec2 point{0.0, 0.0};    ///< the nearest point
+};
+/// Scans every segment; ties go to the first segment. Fewer than 2 points: distance infinity,
+/// offset 0, segment 0, point (0, 0).
+PolylinePoint nearest_on_polyline(const Vec2& p, const std::vector<Vec2>& line);
 
 /// Signed angle from direction u to direction v, radians in [-pi, pi], positive to the left (0
 /// if either is zero).

@@ -1,11 +1,11 @@
 #pragma once
 // Option values given as text (command lines, configuration): numbers, X,Y and LAT,LON.
-// Every function throws routegraph::UsageError naming `what` for text it cannot read.
+// Every function throws routegraph::UsageError (routegraph/error.hpp) naming `what` for text it cannot read.
 #include <string>
 #include <vector>
 
 #include "routegraph/model/graph.hpp"
-#include "routegraph/usage_error.hpp"
+#include "routegraph/error.hpp"
 
 namespace routegraph::importers {
 

@@ -26,12 +26,13 @@
 #include "routegraph/importers/occupancy.hpp"
 #include "routegraph/importers/osm.hpp"
 #include "routegraph/importers/polylines.hpp"
+#include "routegraph/importers/stages.hpp"
 #include "routegraph/importers/svg_lines.hpp"
 #include "routegraph/importers/trajectory.hpp"
 #include "routegraph/importers/walls.hpp"
 #include "routegraph/io/formats.hpp"
 #include "routegraph/model/graph.hpp"
-#include "routegraph/usage_error.hpp"
+#include "routegraph/error.hpp"
 
 namespace routegraph::importers {
 
@@ -57,6 +58,10 @@ struct ImportOptions {
   bool skip_bad_lines = false;            ///< osm: cut ways at missing nodes; trajectory: skip bad lines
   /// Progress of long work in [0, 1]; may be empty.
   std::function<void(double fraction)> progress;
+  /// Stages run on the graph of every kind after its import, in order (stages.hpp: e.g.
+  /// cleanup_pipeline(build), keep_largest_component, straighten); import_file runs them and
+  /// reports each under "stages". Empty (the default): none.
+  Pipeline stages;
 
   // --- osm, geojson, svg, indoorgml: the topology builder (importers/polylines)
   BuildOptions build;                     ///< keep_largest_component is set from keep_all_components
@@ -129,8 +134,9 @@ std::vector<std::string> kinds_with_option(std::string_view name);
 /// ImportOptions ("0.5", "20"); empty if it has none (an unset optional, a flag).
 std::string default_text(const OptionSpec& option);
 
-/// Runs the importer `kind` (find_importer) on `input`: the one call every caller makes.
-/// Throws UsageError for an unknown kind, else as Importer::run.
+/// Runs the importer `kind` (find_importer) on `input`, then options.stages on its graph: the
+/// one call every caller makes. Throws UsageError for an unknown kind, else as Importer::run
+/// and the stages.
 ImportResult import_file(std::string_view kind, const std::filesystem::path& input, const ImportOptions& options = {});
 
 }  // namespace routegraph::importers

@@ -27,5 +27,7 @@ ReportJson to_json(const WallPlanReport& report);
 /// samples, legs, corners, dropped_nodes, measured_widths (corner_finder, merge_radius_m and
 /// skipped_lines are the import's, see the trajectory importer).
 ReportJson to_json(const TrajectoryReport& report);
+/// [{stage, nodes_before, nodes_after, corridors_before, corridors_after}], in pipeline order.
+ReportJson to_json(const std::vector<StageRecord>& records);
 
 }  // namespace routegraph::importers

@@ -1,0 +1,220 @@
+// The stage functions of stages.hpp: model::Graph -> the builder's WorkGraph -> one clean-up
+// pass of cleanup.cpp -> model::Graph. The passes are build_graph's own (no second copy).
+#include "routegraph/importers/stages.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "internal.hpp"
+#include "routegraph/error.hpp"
+
+namespace routegraph::importers {
+namespace {
+
+using detail::WorkCorridor;
+using detail::WorkGraph;
+using detail::WorkNode;
+
+// A graph as the builder's working graph: node index = rank, corridor index = its only "line".
+struct Working {
+  WorkGraph work;
+  detail::StringTable strings;
+  std::vector<char> isolated;  // per input node: it had no corridor
+};
+
+bool fixed(const model::Corridor& corridor) { return corridor.vertical || corridor.measured_length; }
+
+Working to_work(const model::Graph& graph) {
+  Working w;
+  std::unordered_map<std::string, std::uint32_t> index;
+  index.reserve(graph.nodes.size());
+  for (std::uint32_t n = 0; n < graph.nodes.size(); ++n) {
+    const model::Node& node = graph.nodes[n];
+    index.try_emplace(node.id, n);
+    WorkNode work;
+    work.position = node.position;
+    work.level = w.strings.intern(node.level);
+    work.rank = n;
+    w.work.nodes.push_back(work);
+  }
+  w.isolated.assign(graph.nodes.size(), 1);
+  for (std::uint32_t c = 0; c < graph.corridors.size(); ++c) {
+    const model::Corridor& corridor = graph.corridors[c];
+    const auto from = index.find(corridor.from), to = index.find(corridor.to);
+    if (from == index.end() || to == index.end())
+      throw ContractError("stage: corridor '" + corridor.id + "' refers to missing node '" +
+                          (from == index.end() ? corridor.from : corridor.to) + "'");
+    WorkCorridor work;
+    work.from = from->second;
+    work.to = to->second;
+    work.attributes.forward = true;
+    work.attributes.backward = !corridor.oneway;
+    work.attributes.width = corridor.width;
+    work.attributes.name = w.strings.intern(corridor.name);
+    const int from_level = w.work.nodes[work.from].level, to_level = w.work.nodes[work.to].level;
+    work.attributes.level = from_level == to_level ? from_level : 0;
+    // A fixed corridor has a layer of its own: it crosses nothing and agrees with no other.
+    work.attributes.layer = fixed(corridor) ? static_cast<int>(c) + 1 : 0;
+    work.lines = {c};
+    if (corridor.geometry.size() > 2) work.shape.assign(corridor.geometry.begin() + 1, corridor.geometry.end() - 1);
+    if (work.from == work.to) work.alive = false;  // a loop: no pass handles one (validation reports it)
+    w.isolated[work.from] = w.isolated[work.to] = 0;
+    w.work.corridors.push_back(std::move(work));
+  }
+  return w;
+}
+
+// The lowest "<prefix><k>" not in `taken` (and adds it).
+std::string fresh_id(const std::string& prefix, std::unordered_set<std::string>& taken, std::size_t& next) {
+  while (!taken.insert(prefix + std::to_string(next)).second) ++next;
+  return prefix + std::to_string(next++);
+}
+
+model::Graph from_work(const model::Graph& input, const Working& w, bool keep_merged_geometry, bool drop_isolated) {
+  const WorkGraph& work = w.work;
+  model::Graph graph;
+  graph.name = input.name;
+  graph.origin = input.origin;
+  graph.levels = input.levels;
+  std::vector<char> used(work.nodes.size(), 0);
+  for (const WorkCorridor& c : work.corridors)
+    if (c.alive) used[c.from] = used[c.to] = 1;
+  std::unordered_set<std::string> node_ids;
+  for (const model::Node& node : input.nodes) node_ids.insert(node.id);
+  std::size_t next_node = input.nodes.size() + 1;
+  std::vector<std::string> id(work.nodes.size());
+  for (std::uint32_t n = 0; n < work.nodes.size(); ++n) {
+    const WorkNode& node = work.nodes[n];
+    const bool was_isolated = n < input.nodes.size() && w.isolated[n] && !drop_isolated;
+    if (!node.alive || (!used[n] && !was_isolated)) continue;
+    model::Node out;
+    if (n < input.nodes.size()) out = input.nodes[n];
+    else out.id = fresh_id("n", node_ids, next_node);
+    out.position = node.position;
+    out.level = node.level ? std::optional<std::string>(w.strings.text(node.level)) : std::nullopt;
+    id[n] = out.id;
+    graph.nodes.push_back(std::move(out));
+  }
+  std::unordered_set<std::string> corridor_ids;  // every input id, and the pieces' ids made
+  for (const model::Corridor& corridor : input.corridors) corridor_ids.insert(corridor.id);
+  std::unordered_map<std::uint32_t, std::size_t> pieces;  // input corridor -> pieces written
+  for (const WorkCorridor& c : work.corridors) {
+    if (!c.alive) continue;
+    const model::Corridor& base = input.corridors[c.lines.front()];
+    model::Corridor out;
+    // The first piece keeps the id; later pieces of a split corridor are "<id>-2", ...
+    std::size_t& pieces_so_far = pieces[c.lines.front()];
+    out.id = pieces_so_far++ == 0 ? base.id : base.id + "-" + std::to_string(pieces_so_far);
+    for (std::size_t k = pieces_so_far + 1; pieces_so_far > 1 && !corridor_ids.insert(out.id).second; ++k)
+      out.id = base.id + "-" + std::to_string(k);
+    const bool reverse = !c.attributes.forward;  // one-way against the stored direction
+    const std::uint32_t from = reverse ? c.to : c.from, to = reverse ? c.from : c.to;
+    out.from = id[from];
+    out.to = id[to];
+    out.oneway = !(c.attributes.forward && c.attributes.backward);
+    out.width = c.attributes.width;
+    if (c.attributes.name) out.name = w.strings.text(c.attributes.name);
+    out.vertical = base.vertical;
+    const bool unchanged = c.lines.size() == 1;
+    if (unchanged) out.measured_length = base.measured_length;
+    bool had_geometry = false;
+    for (std::uint32_t l : c.lines) {
+      had_geometry |= input.corridors[l].geometry.size() > 2;
+      for (const std::string& p : input.corridors[l].provenance)
+        if (std::find(out.provenance.begin(), out.provenance.end(), p) == out.provenance.end()) out.provenance.push_back(p);
+    }
+    if ((unchanged && had_geometry) || (!unchanged && keep_merged_geometry && !c.shape.empty())) {
+      out.geometry.push_back(work.nodes[c.from].position);
+      out.geometry.insert(out.geometry.end(), c.shape.begin(), c.shape.end());
+      out.geometry.push_back(work.nodes[c.to].position);
+      if (reverse) std::reverse(out.geometry.begin(), out.geometry.end());
+    }
+    graph.corridors.push_back(std::move(out));
+  }
+  return graph;
+}
+
+void check_length(const char* stage, const char* name, double value) {
+  if (!std::isfinite(value) || value < 0.0)
+    throw ContractError(std::string(stage) + ": " + name + " must be finite and >= 0, got " + std::to_string(value));
+}
+
+}  // namespace
+
+model::Graph consolidate_junctions(const model::Graph& graph, const ConsolidateOptions& options) {
+  check_length("consolidate_junctions", "tolerance_m", options.tolerance_m);
+  Working w = to_work(graph);
+  if (detail::consolidate(w.work, options.tolerance_m) > 0) detail::split_at_crossings(w.work);
+  return from_work(graph, w, false, false);
+}
+
+model::Graph node_crossings(const model::Graph& graph) {
+  Working w = to_work(graph);
+  detail::split_at_crossings(w.work);
+  return from_work(graph, w, false, false);
+}
+
+model::Graph drop_fragments(const model::Graph& graph, const FragmentOptions& options) {
+  check_length("drop_fragments", "min_length_m", options.min_length_m);
+  Working w = to_work(graph);
+  detail::drop_fragments(w.work, options.min_length_m);
+  return from_work(graph, w, false, false);
+}
+
+model::Graph straighten(const model::Graph& graph, const StraightenOptions& options) {
+  check_length("straighten", "tolerance_m", options.tolerance_m);
+  if (!std::isfinite(options.bend_threshold_deg) || options.bend_threshold_deg <= 0.0 || options.bend_threshold_deg >= 180.0)
+    throw ContractError("straighten: bend_threshold_deg must be in (0, 180), got " + std::to_string(options.bend_threshold_deg));
+  Working w = to_work(graph);
+  detail::dissolve_straight_nodes(w.work, options.bend_threshold_deg, options.tolerance_m);
+  return from_work(graph, w, options.keep_geometry, false);
+}
+
+model::Graph merge_duplicate_corridors(const model::Graph& graph) {
+  Working w = to_work(graph);
+  detail::merge_duplicates(w.work);
+  return from_work(graph, w, false, false);
+}
+
+model::Graph keep_largest_component(const model::Graph& graph) {
+  Working w = to_work(graph);
+  detail::keep_largest(w.work);
+  return from_work(graph, w, false, true);
+}
+
+Pipeline cleanup_pipeline(const BuildOptions& options) {
+  Pipeline pipeline;
+  pipeline.push_back({"consolidate_junctions", [tolerance = options.consolidate_tolerance_m](const model::Graph& g) {
+                        return consolidate_junctions(g, {tolerance});
+                      }});
+  pipeline.push_back({"drop_fragments", [options](const model::Graph& g) {
+                        // As build_graph: dropping a fragment can leave a straight node, dissolving
+                        // one a shorter dead end; repeat until nothing changes.
+                        model::Graph out = g;
+                        for (std::size_t before = out.corridors.size() + 1; out.corridors.size() < before;) {
+                          before = out.corridors.size();
+                          out = straighten(drop_fragments(out, {options.min_fragment_m}),
+                                           {options.bend_threshold_deg, options.straighten_tolerance_m, false});
+                        }
+                        return out;
+                      }});
+  pipeline.push_back({"merge_duplicate_corridors", [](const model::Graph& g) { return merge_duplicate_corridors(g); }});
+  if (options.keep_largest_component)
+    pipeline.push_back({"keep_largest_component", [](const model::Graph& g) { return keep_largest_component(g); }});
+  return pipeline;
+}
+
+model::Graph run_pipeline(model::Graph graph, const Pipeline& pipeline, std::vector<StageRecord>* records) {
+  for (const Stage& stage : pipeline) {
+    StageRecord record{stage.name, graph.nodes.size(), 0, graph.corridors.size(), 0};
+    graph = stage.run(graph);
+    record.nodes_after = graph.nodes.size();
+    record.corridors_after = graph.corridors.size();
+    if (records) records->push_back(std::move(record));
+  }
+  return graph;
+}
+
+}  // namespace routegraph::importers
