@@ -3,15 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "routegraph/error.hpp"
 #include "routegraph/model/topology.hpp"
+#include "routegraph/model/planar.hpp"
 
-namespace routegraph::localization {
+namespace routegraph::corners {
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kTiny = 1e-9;  // metres: shorter chords have no direction
 
 /// Metres from p to the line piece a-b (to a if the piece is degenerate).
@@ -131,13 +130,13 @@ bool RouteGeneralizer::make_corner(const Point& split, const Point& q) {
     return false;
   const double in_heading = heading(open_.x, open_.y, split.x, split.y);
   const double turn = model::wrap_angle(heading(split.x, split.y, q.x, q.y) - in_heading);
-  if (std::abs(turn) * kDegPerRad < options_.min_corner_angle_deg) return false;
+  if (model::rad_to_deg(std::abs(turn)) < options_.min_corner_angle_deg) return false;
 
   Corner done = open_;  // the current corner is now confirmed: its segment ends at the split
   done.length_m = in_length;
   done.driven_m = driven;
   done.heading_rad = in_heading;
-  done.angle_deg = done.first ? 0.0 : model::wrap_angle(in_heading - open_in_heading_) * kDegPerRad;
+  done.angle_deg = done.first ? 0.0 : model::rad_to_deg(model::wrap_angle(in_heading - open_in_heading_));
   corners_.push_back(done);
 
   open_ = Corner{};
@@ -156,7 +155,7 @@ std::optional<Corner> RouteGeneralizer::current() const {
   c.driven_m = odometer_ - c.odometer_m;
   if (c.length_m > kTiny) c.heading_rad = heading(c.x, c.y, last_x_, last_y_);
   else if (!c.first) c.heading_rad = open_in_heading_;
-  c.angle_deg = c.first ? 0.0 : model::wrap_angle(c.heading_rad - open_in_heading_) * kDegPerRad;
+  c.angle_deg = c.first ? 0.0 : model::rad_to_deg(model::wrap_angle(c.heading_rad - open_in_heading_));
   return c;
 }
 
@@ -173,4 +172,4 @@ std::vector<Corner> generalize(std::span<const drives::Sample> samples,
   return result;
 }
 
-}  // namespace routegraph::localization
+}  // namespace routegraph::corners

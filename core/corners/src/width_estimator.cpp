@@ -4,7 +4,7 @@
 #include "routegraph/error.hpp"
 #include "routegraph/corners/corridor_width.hpp"
 
-namespace routegraph::localization {
+namespace routegraph::corners {
 
 CorridorWidthEstimator::CorridorWidthEstimator(std::size_t window, double bin_m, double max_width_m)
     : window_(window), bin_m_(bin_m), max_width_m_(max_width_m) {
@@ -41,4 +41,4 @@ void CorridorWidthEstimator::clear() {
   counts_.assign(counts_.size(), 0);
 }
 
-}  // namespace routegraph::localization
+}  // namespace routegraph::corners

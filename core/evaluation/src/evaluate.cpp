@@ -4,44 +4,22 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <numbers>
 #include <string>
 
 #include "routegraph/error.hpp"
+#include "routegraph/model/planar.hpp"
 
 namespace routegraph::evaluation {
 namespace {
 
 using model::Vec2;
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 constexpr double kDefaultWidthM = 2.0;
 
 std::string seconds_span(double a, double b) {
   char text[96];
   std::snprintf(text, sizeof text, "t = [%.3f, %.3f] s", a, b);
   return text;
-}
-
-/// Nearest point of a directed corridor's polyline to p, with the direction of its segment.
-struct Projection {
-  double distance = 0.0, offset = 0.0, direction = 0.0;
-  Vec2 point{0.0, 0.0};
-};
-Projection project(const model::DirectedCorridor& corridor, const Vec2& p) {
-  Projection best{std::numeric_limits<double>::infinity(), 0.0, corridor.start_heading, p};
-  double along = 0.0;
-  const auto& line = corridor.polyline;
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const Vec2 d = line[i + 1] - line[i];
-    const double length = d.norm();
-    const double u = length > 0.0 ? std::clamp((p - line[i]).dot(d) / (length * length), 0.0, 1.0) : 0.0;
-    const Vec2 q = line[i] + u * d;
-    const double distance = (p - q).norm();
-    if (distance < best.distance) best = {distance, along + u * length, std::atan2(d.y(), d.x()), q};
-    along += length;
-  }
-  return best;
 }
 
 double direction_at(const model::DirectedCorridor& corridor, double offset) {
@@ -178,10 +156,12 @@ std::optional<model::CorridorPoint> truth_corridor(const model::Topology& topolo
   std::optional<model::CorridorPoint> best;
   for (model::DirectedIndex c = 0; c < topology.corridors().size(); ++c) {
     const model::DirectedCorridor& corridor = topology.corridor(c);
-    const Projection q = project(corridor, p);
+    const model::PolylinePoint q = model::nearest_on_polyline(p, corridor.polyline);
     const double reach = corridor.width.value_or(kDefaultWidthM) / 2.0 + options.corridor_margin_m;
     if (q.distance > reach) continue;
-    if (std::abs(model::wrap_angle(q.direction - pose.theta)) > options.heading_tolerance_deg * kDegree) continue;
+    const Vec2 d = corridor.polyline[q.segment + 1] - corridor.polyline[q.segment];
+    const double direction = std::atan2(d.y(), d.x());
+    if (std::abs(model::wrap_angle(direction - pose.theta)) > model::deg_to_rad(options.heading_tolerance_deg)) continue;
     if (!best || q.distance < best->distance) best = model::CorridorPoint{c, q.offset, q.distance, q.point};
   }
   return best;

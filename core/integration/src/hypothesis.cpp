@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "routegraph/model/planar.hpp"
+
 namespace routegraph::integration::detail {
 namespace {
 
@@ -18,7 +20,7 @@ double wrap_deg(double a) {
   return a - 180.0;
 }
 
-double direction_deg(const Vec2& v) { return std::atan2(v.y(), v.x()) * 180.0 / std::numbers::pi; }
+double direction_deg(const Vec2& v) { return model::rad_to_deg(std::atan2(v.y(), v.x())); }
 
 Vec2 rotate(const Vec2& v, double phi) {
   const double c = std::cos(phi), s = std::sin(phi);
@@ -261,7 +263,7 @@ void closure(const Context& c, int q, std::vector<Hypothesis>& out) {
   // Re-anchor: after a segment of some length the heading is corrected too (the chord between
   // two known places is a better direction than the odometry's).
   if (c.corner.length >= 3.0 && c.has_direction)
-    n.phi += std::remainder((direction_deg(target - h.start) - direction_deg(c.measured)) * std::numbers::pi / 180.0,
+    n.phi += std::remainder(model::deg_to_rad(direction_deg(target - h.start) - direction_deg(c.measured)),
                             2.0 * std::numbers::pi);
   n.shift = target - rotate(c.corner.odom, n.phi);
   Place& place = n.places[q];

@@ -305,7 +305,7 @@ double RouteLocalizer::heading_at(const Estimate& e) const {
   const model::Vec2 ahead = topology_.point_at(e.corridor, e.offset + 0.5);
   const model::Vec2 behind = topology_.point_at(e.corridor, e.offset - 0.5);
   const model::Vec2 d = ahead - behind;
-  return std::atan2(d.y(), d.x()) * 180.0 / std::numbers::pi;
+  return model::rad_to_deg(std::atan2(d.y(), d.x()));
 }
 
 std::vector<Estimate> RouteLocalizer::alternatives(std::size_t k) const {

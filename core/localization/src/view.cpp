@@ -390,18 +390,6 @@ class Builder {
   bool changed_ = false;
 };
 
-// Nearest point of a polyline to p: distance and offset along it.
-std::pair<double, double> project(const std::vector<Vec2>& line, const Vec2& p) {
-  double best = std::numeric_limits<double>::infinity(), offset = 0.0, walked = 0.0;
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const double length = (line[i + 1] - line[i]).norm();
-    const double u = model::project_param(p, line[i], line[i + 1]);
-    const double distance = (p - (line[i] + u * (line[i + 1] - line[i]))).norm();
-    if (distance < best) best = distance, offset = walked + u * length;
-    walked += length;
-  }
-  return {best, offset};
-}
 
 }  // namespace
 
@@ -430,8 +418,8 @@ OriginalPoint LocalizationView::to_original(DirectedIndex c, double offset, cons
   OriginalPoint best;
   double nearest = std::numeric_limits<double>::infinity();
   for (DirectedIndex m : members_.at(c)) {
-    const auto [distance, along] = project(original_.corridor(m).polyline, position);
-    if (distance < nearest) nearest = distance, best = {m, along};
+    const model::PolylinePoint at = model::nearest_on_polyline(position, original_.corridor(m).polyline);
+    if (at.distance < nearest) nearest = at.distance, best = {m, at.offset};
   }
   if (best.corridor == kNone) {  // cannot happen for a view built here; keep the contract
     const auto q = original_.nearest_corridor(position);

@@ -80,12 +80,10 @@ std::optional<CorridorPoint> CorridorIndex::nearest(const Vec2& p,
   std::uint32_t best_segment = 0;
   const auto test = [&](std::uint32_t i) {
     const Segment& s = segments_[i];
-    const double t = project_param(p, s.a, s.b);
-    const Vec2 q = s.a + t * (s.b - s.a);
-    const double distance = (q - p).norm();
-    if (best && (distance > best->distance || (distance == best->distance && i >= best_segment))) return;
+    const SegmentPoint at = nearest_on_segment(p, s.a, s.b);
+    if (best && (at.distance > best->distance || (at.distance == best->distance && i >= best_segment))) return;
     if (!accept(s.corridor)) return;
-    best = CorridorPoint{s.corridor, s.along + t * (s.b - s.a).norm(), distance, q};
+    best = CorridorPoint{s.corridor, s.along + at.t * (s.b - s.a).norm(), at.distance, at.point};
     best_segment = i;
   };
   const auto visit = [&](int x, int y) {

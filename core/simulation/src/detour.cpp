@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "routegraph/error.hpp"
 #include "routegraph/routing/planner.hpp"
+#include "routegraph/model/planar.hpp"
 
 namespace routegraph::simulation {
 
@@ -26,7 +26,7 @@ Detour detour_route(const model::Graph& graph, const model::Topology& topology, 
   for (model::JunctionIndex j : topology.junctions_out_of(in)) {
     const model::Junction& junction = topology.junction(j);
     if (junction.turn || junction.out == result.planned) continue;
-    const double difference = std::abs(model::wrap_angle((junction.angle_deg - planned_angle) * std::numbers::pi / 180.0));
+    const double difference = std::abs(model::wrap_angle(model::deg_to_rad(junction.angle_deg - planned_angle)));
     if (difference > widest) {
       widest = difference;
       result.wrong = junction.out;

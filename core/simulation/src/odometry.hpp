@@ -3,10 +3,10 @@
 // by simulate() (motion along a planned route) and degrade() (motion between recorded poses).
 // The random draws happen in a fixed order so that a seed always gives the same drive.
 #include <cmath>
-#include <numbers>
 #include <random>
 
 #include "routegraph/simulation/simulate.hpp"
+#include "routegraph/model/planar.hpp"
 
 namespace routegraph::simulation::detail {
 
@@ -21,7 +21,7 @@ class OdometryIntegrator {
                      double x = 0.0, double y = 0.0, double theta = 0.0)
       : error_(error), rng_(rng), normal_(normal), x_(x), y_(y), theta_(theta) {
     scale_ = 1.0 + error.distance_scale_sd * normal_(rng_);
-    drift_ = error.heading_drift_sd_deg_per_m * kDegree * normal_(rng_);
+    drift_ = model::deg_to_rad(error.heading_drift_sd_deg_per_m) * normal_(rng_);
     turn_scale_ = 1.0 + error.turn_scale_sd * normal_(rng_);
   }
 
@@ -31,10 +31,10 @@ class OdometryIntegrator {
   void move(double ds, double dtheta, double travel_angle = 0.0) {
     const double ds_odo = ds * scale_ + error_.distance_noise_sd * std::sqrt(ds) * normal_(rng_);
     double dtheta_odo =
-        dtheta * turn_scale_ + drift_ * ds + error_.heading_noise_sd_deg * kDegree * std::sqrt(ds) * normal_(rng_);
+        dtheta * turn_scale_ + drift_ * ds + model::deg_to_rad(error_.heading_noise_sd_deg) * std::sqrt(ds) * normal_(rng_);
     // Only drawn when used: error models without it keep their random sequence (and bytes).
     if (error_.turn_noise_sd_deg_per_sqrt_deg > 0.0)
-      dtheta_odo += error_.turn_noise_sd_deg_per_sqrt_deg * kDegree * std::sqrt(std::abs(dtheta) / kDegree) *
+      dtheta_odo += model::deg_to_rad(error_.turn_noise_sd_deg_per_sqrt_deg) * std::sqrt(model::rad_to_deg(std::abs(dtheta))) *
                     normal_(rng_);
     const double direction = odometry_heading_mid(dtheta_odo) + travel_angle;
     x_ += ds_odo * std::cos(direction);
@@ -47,7 +47,6 @@ class OdometryIntegrator {
   double theta() const { return theta_; }  ///< radians, not wrapped
 
  private:
-  static constexpr double kDegree = std::numbers::pi / 180.0;
   double odometry_heading_mid(double dtheta_odo) const { return theta_ + dtheta_odo / 2.0; }
 
   const OdometryError& error_;

@@ -87,7 +87,7 @@ std::vector<Leg> straight_legs(const std::vector<PathPoint>& path, const Traject
 std::vector<Leg> generalized_legs(const drives::Drive& drive, const std::vector<PathPoint>& path,
                                   const TrajectoryOptions& options) {
   if (path.size() < 2) return {};
-  localization::RouteGeneralizer generalizer(options.generalizer);
+  corners::RouteGeneralizer generalizer(options.generalizer);
   std::vector<double> odometer(drive.samples.size(), 0.0);  // as the generalizer counts it
   for (std::size_t i = 0; i < drive.samples.size(); ++i) {
     generalizer.add(drive.samples[i]);
@@ -96,7 +96,7 @@ std::vector<Leg> generalized_legs(const drives::Drive& drive, const std::vector<
                                                  drive.samples[i].y - drive.samples[i - 1].y);
   }
   std::vector<std::size_t> vertices{0};
-  std::vector<localization::Corner> corners = generalizer.corners();
+  std::vector<corners::Corner> corners = generalizer.corners();
   // The volatile last corner is as final as it gets when the drive ends.
   if (const auto last = generalizer.current(); last && !last->first) corners.push_back(*last);
   for (std::size_t k = 1; k < corners.size(); ++k) {  // corners[0] is the start of the drive

@@ -9,7 +9,7 @@
 #include "routegraph/drives/reader.hpp"
 #include "routegraph/corners/generalizer.hpp"
 
-namespace routegraph::localization {
+namespace routegraph::corners {
 namespace {
 
 using drives::Sample;
@@ -99,4 +99,4 @@ INSTANTIATE_TEST_SUITE_P(Radish, RealGeneralization,
                          });
 
 }  // namespace
-}  // namespace routegraph::localization
+}  // namespace routegraph::corners

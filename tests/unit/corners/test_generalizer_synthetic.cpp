@@ -10,7 +10,7 @@
 #include "routegraph/error.hpp"
 #include "routegraph/corners/generalizer.hpp"
 
-namespace routegraph::localization {
+namespace routegraph::corners {
 namespace {
 
 using drives::Sample;
@@ -248,4 +248,4 @@ TEST(Generalizer, NoisyOdometryStillFindsTheCorners) {
 }
 
 }  // namespace
-}  // namespace routegraph::localization
+}  // namespace routegraph::corners

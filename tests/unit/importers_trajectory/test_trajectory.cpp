@@ -263,13 +263,13 @@ TEST(GeneralizerCorners, NoisyLoopDrivenTwiceIsFourNodesAtTheMeansOfItsCorners) 
 TEST(GeneralizerCorners, EveryCornerTheLocalizerDetectsIsANode) {
   const auto drive = drive_along({{0, 0}, {25, 0}, {25, 12}, {10, 12}, {10, 30}, {-5, 30}}, {0.05, 1.0, 1.0, 3});
   const model::Graph graph = importers::import_trajectory(drive);
-  localization::RouteGeneralizer generalizer;
+  corners::RouteGeneralizer generalizer;
   for (const drives::Sample& s : drive.samples) generalizer.add(s);
   auto corners = generalizer.corners();
   corners.push_back(*generalizer.current());
   ASSERT_EQ(corners.size(), 5u);  // the start and four turns
   // Each corner became the first resampled pose at or after it (poses are 0.1 m apart).
-  for (const localization::Corner& c : corners)
+  for (const corners::Corner& c : corners)
     EXPECT_LT(nearest_node(graph, {c.x, c.y}).second, 0.25) << "corner at " << c.x << ", " << c.y;
   EXPECT_EQ(graph.nodes.size(), 6u);
   EXPECT_EQ(graph.corridors.size(), 5u);

@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-namespace routegraph::localization {
+namespace routegraph::corners {
 
 class CorridorWidthEstimator {
  public:
@@ -32,4 +32,4 @@ class CorridorWidthEstimator {
   std::vector<std::size_t> counts_;  // histogram over bins
 };
 
-}  // namespace routegraph::localization
+}  // namespace routegraph::corners

@@ -32,7 +32,7 @@
 #include "routegraph/drives/drive.hpp"
 #include "routegraph/corners/corridor_width.hpp"
 
-namespace routegraph::localization {
+namespace routegraph::corners {
 
 struct GeneralizerOptions {
   /// Metres. Acceptance half-width while no side readings exist: a robot in a 1.6 m office
@@ -127,4 +127,4 @@ class RouteGeneralizer {
 std::vector<Corner> generalize(std::span<const drives::Sample> samples,
                                const GeneralizerOptions& options = {});
 
-}  // namespace routegraph::localization
+}  // namespace routegraph::corners

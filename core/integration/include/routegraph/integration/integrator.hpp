@@ -3,7 +3,7 @@
 // while localizing on what it has grown so far (RouteLoc paper, section VII, future work).
 // Design, parameters and the prior work it draws on: docs/place-integration.md.
 //
-// The drive is generalized into corners (localization::RouteGeneralizer, after Röfer). Every
+// The drive is generalized into corners (corners::RouteGeneralizer, after Röfer). Every
 // confirmed corner is either a new place or a revisit of a place the map already holds (a loop
 // closure); a corner that turns the robot around may also be no place at all (a U-turn in a
 // corridor). A small set of map hypotheses, each a complete graph with its own assignment of

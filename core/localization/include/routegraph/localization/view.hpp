@@ -26,10 +26,17 @@
 #include <memory>
 #include <vector>
 
+#include "routegraph/corners/generalizer.hpp"
 #include "routegraph/model/graph.hpp"
 #include "routegraph/model/topology.hpp"
 
 namespace routegraph::localization {
+
+// The route generalizer of core/corners, as the localizer and its view use it.
+using corners::Corner;
+using corners::GeneralizerOptions;
+using corners::RouteGeneralizer;
+using corners::generalize;
 
 struct ViewOptions {
   bool enabled = true;

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "routegraph/model/graph.hpp"
+#include "routegraph/model/planar.hpp"  // wrap_angle, for junction angles
 
 namespace routegraph::model {
 
@@ -121,8 +122,5 @@ class Topology {
   std::vector<std::uint32_t> jout_offsets_, jout_list_, jin_offsets_, jin_list_;  // per corridor (CSR)
   std::vector<JunctionIndex> turn_of_;  // per corridor, kNone if none
 };
-
-/// Heading difference b - a wrapped to (-pi, pi], radians.
-double wrap_angle(double radians);
 
 }  // namespace routegraph::model

@@ -39,7 +39,7 @@ namespace routegraph::importers {
 
 /// How the corners of the path are found.
 enum class TrajectoryCorners {
-  /// The localizer's own incremental route generalizer (localization::RouteGeneralizer with
+  /// The localizer's own incremental route generalizer (corners::RouteGeneralizer with
   /// TrajectoryOptions::generalizer): the graph's junctions are the corners a robot driving
   /// this path detects, so the graph is the one the localization engine can match against.
   generalizer,
@@ -53,7 +53,7 @@ struct TrajectoryOptions {
   /// Corner finder (step 1 of the algorithm).
   TrajectoryCorners corners = TrajectoryCorners::generalizer;
   /// Options of the route generalizer when corners == generalizer (defaults: the localizer's).
-  localization::GeneralizerOptions generalizer;
+  corners::GeneralizerOptions generalizer;
   /// Poses closer than this to the last kept one are skipped (standing still, jitter).
   double step_m = 0.1;
   /// Douglas-Peucker tolerance: about the robot's weaving inside a corridor.
