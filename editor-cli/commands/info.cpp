@@ -61,7 +61,7 @@ int run_info(const InfoOptions& options, const Context&) {
     json["turn_junctions"] = s.turns;
     json["total_length_m"] = s.total_length_m;
     json["components"] = s.components;
-    json["georeferenced"] = graph.georeferenced || graph.origin.has_value();
+    json["georeferenced"] = graph.origin.has_value();
     json["origin"] = origin_json(graph);
     print_json(json);
     return kExitOk;

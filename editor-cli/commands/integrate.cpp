@@ -46,7 +46,7 @@ int run_integrate(const IntegrateOptions& options, const Context& context) {
   std::optional<model::Graph> seed;
   if (!options.seed.empty()) {
     seed = load_graph(options.seed);
-    if (seed->georeferenced || seed->origin)
+    if (seed->origin)
       throw InputError(options.seed,
                        "seed graph is geo-referenced, but integration needs one in the drive's odometry frame");
   }

@@ -16,20 +16,20 @@ namespace routegraph::integration {
 using detail::Hypothesis;
 
 struct Integrator::State {
-  localization::RouteGeneralizer generalizer;
+  corners::RouteGeneralizer generalizer;
   std::vector<Hypothesis> hypotheses;  // best first, best log weight 0
   std::vector<std::pair<double, double>> samples;  // t, odometer
   std::deque<std::pair<double, double>> widths;   // odometer, left + right (metres)
   std::size_t processed = 0;                       // corners integrated
   bool have_previous = false;
-  localization::Corner previous;
+  corners::Corner previous;
   std::set<std::size_t> ever_closed;               // corners once closed in the best hypothesis
   std::unordered_set<std::string> seed_ids;        // node and corridor ids of the seed
   bool finished = false;
   std::size_t integrated = 0;                      // corners integrated, incl. the last on finish()
 
-  void integrate(const localization::Corner& corner, const IntegratorOptions& o);
-  explicit State(const localization::GeneralizerOptions& g) : generalizer(g) {}
+  void integrate(const corners::Corner& corner, const IntegratorOptions& o);
+  explicit State(const corners::GeneralizerOptions& g) : generalizer(g) {}
 };
 
 namespace {
@@ -49,7 +49,7 @@ double median(std::vector<double> v) {
 }
 
 Hypothesis seed_hypothesis(const model::Graph& seed, std::unordered_set<std::string>& ids) {
-  if (seed.georeferenced || seed.origin)
+  if (seed.origin)
     throw InputError(seed.name.empty() ? "seed graph" : seed.name,
                      "seed graph is geo-referenced; integration needs a seed in the drive's odometry frame");
   Hypothesis h;
@@ -127,7 +127,7 @@ void Integrator::finish() {
   if (current && (!s.have_previous || current->odometer_m > s.previous.odometer_m)) s.integrate(*current, options_);
 }
 
-void Integrator::State::integrate(const localization::Corner& corner, const IntegratorOptions& o) {
+void Integrator::State::integrate(const corners::Corner& corner, const IntegratorOptions& o) {
   State& s = *this;
   detail::CornerEvent event;
   event.index = s.integrated++;

@@ -48,7 +48,6 @@ class GeojsonReader {
     }
     if (!graph.origin) graph.origin = origin_from_first_position(*features, node_features, corridor_features);
     if (!graph.origin) return graph;  // no features at all: nothing to place
-    graph.georeferenced = true;
     frame_.emplace(*graph.origin);
 
     for (std::size_t i : node_features) graph.nodes.push_back(read_node((*features)[i], i));

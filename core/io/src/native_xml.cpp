@@ -147,14 +147,14 @@ class NativeReader {
     }
     model::Graph graph;
     graph.name = optional_text(root, "name").value_or("");
-    graph.georeferenced = boolean(root, "georeferenced").value_or(false);
+    // Read for compatibility: the origin is the graph's geo-reference (docs/format.md).
+    const bool declared = boolean(root, "georeferenced").value_or(false);
     bool seen_nodes = false, seen_corridors = false, seen_levels = false;
     for_each_child(root, [&](const XMLElement& child) {
       std::string_view name = child.Name();
       if (name == "origin") {
         if (graph.origin) fail(child.GetLineNum(), "origin", "more than one <origin>");
         graph.origin = read_origin(child);
-        graph.georeferenced = true;  // a graph with an origin is geo-referenced (docs/format.md)
       } else if (name == "levels") {
         if (seen_levels) fail(child.GetLineNum(), "levels", "more than one <levels> section");
         seen_levels = true;
@@ -171,6 +171,8 @@ class NativeReader {
         unknown_child(root, child, "origin, levels, nodes, corridors");
       }
     });
+    if (declared && !graph.origin)
+      fail(root.GetLineNum(), "routegraph", "georeferenced=\"true\" but no <origin> (give the origin, or drop the attribute)");
     return graph;
   }
 
@@ -328,7 +330,7 @@ std::string write_native(const model::Graph& graph) {
   ElementWriter root(out, 0, "routegraph");
   root.text("version", std::to_string(kNativeVersion));
   if (!graph.name.empty()) root.text("name", graph.name);
-  if (graph.georeferenced || graph.origin) root.text("georeferenced", "true");
+  if (graph.origin) root.text("georeferenced", "true");
   root.open();
   if (graph.origin) {
     ElementWriter origin(out, 1, "origin");

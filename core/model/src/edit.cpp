@@ -138,7 +138,6 @@ std::string set_graph_property(Graph& graph, const std::string& property, const 
     graph.name = value;
   } else if (property == "origin") {
     graph.origin = origin_or_none(value);
-    graph.georeferenced = graph.origin.has_value();
   } else {
     throw ValueError("set: unknown graph property '" + property +
                      "' (graph: name, origin; element: set GRAPH ID PROPERTY VALUE)");

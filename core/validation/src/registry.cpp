@@ -100,7 +100,6 @@ Registry builtin_registry() {
   registry.add({"topology.not_strongly_connected", warning, "parts that cannot be driven both ways (one-way, dead ends)",
                 not_strongly_connected});
   // Geo-referencing.
-  registry.add({"geo.missing_origin", error, "declared geo-referenced without an origin", missing_origin});
   registry.add({"geo.origin_invalid", error, "origin latitude/longitude out of range or not finite", origin_invalid});
   // Plane geometry (CGAL exact predicates).
   registry.add({"geometry.crossing_without_node", warning, "corridors cross where there is no node", crossing_without_node});

@@ -46,7 +46,6 @@ void georeference(model::Graph& graph, const GeoPlacement& origin) {
       for (model::Vec2& p : corridor.geometry) turn(p);
   }
   graph.origin = origin.geo;
-  graph.georeferenced = true;
 }
 
 // The map's free space as grey outlines (in the graph's frame: turned like it).

@@ -351,7 +351,6 @@ WallsImport import_walls(const std::filesystem::path& path, const WallPlanOption
   result.occupancy = import_occupancy(raster.map, options, progress);
   if (result.plan.origin) {  // placed by control points: the graph's frame is ENU at the first one
     result.occupancy.graph.origin = *result.plan.origin;
-    result.occupancy.graph.georeferenced = true;
   }
   return result;
 }

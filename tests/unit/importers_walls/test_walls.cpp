@@ -170,7 +170,6 @@ TEST(WallPlan, ControlPointsGeoReferenceTheGraph) {
   const WallsImport result = import_walls(plan, options);
   ASSERT_TRUE(result.plan.origin);
   const model::Graph& graph = result.occupancy.graph;
-  EXPECT_TRUE(graph.georeferenced);
   ASSERT_TRUE(graph.origin);
   EXPECT_NEAR(graph.origin->lat, 30.0, 1e-9);
   EXPECT_NEAR(graph.origin->lon, -97.0, 1e-9);

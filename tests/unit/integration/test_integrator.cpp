@@ -170,7 +170,6 @@ TEST(Integrator, WrongClosureIsUndoneByLaterEvidence) {
 TEST(Integrator, RejectsAGeoReferencedSeed) {
   model::Graph seed;
   seed.name = "campus";
-  seed.georeferenced = true;
   seed.origin = model::GeoOrigin{30.38, -97.72, 0.0};
   EXPECT_THROW(Integrator({}, &seed), InputError);
 }

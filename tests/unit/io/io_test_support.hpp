@@ -20,7 +20,6 @@ inline model::Graph office_graph() {
   model::Graph graph;
   graph.name = "office & <annex>";
   graph.origin = model::GeoOrigin{30.3863, -97.7285, 150.0};
-  graph.georeferenced = true;
   graph.nodes = {{"lobby", "Lobby \"main\"", {0.0, 0.0}, "1"},
                  {"east", std::nullopt, {42.5, 0.0}, std::nullopt},
                  {"north", "Stair's top", {42.5, 30.0}, "2"},
@@ -101,7 +100,6 @@ class RandomGraphs {
                                       coin() ? 0.0 : any_double()};
       if (graph.origin->alt == 0.0) graph.origin->alt = 0.0;  // -0 is written as the default
     }
-    graph.georeferenced = graph.origin.has_value() || coin();  // the reader's normal form
     const std::size_t nodes = pick(7), corridors = pick(7);
     for (std::size_t i = 0; i < nodes; ++i)
       graph.nodes.push_back({coin() ? "n" + std::to_string(i) : any_text(), maybe_text(), {any_double(), any_double()},
@@ -147,7 +145,6 @@ inline void expect_same_graph(const model::Graph& expected, const model::Graph& 
     return (a - b).norm() <= tolerance;
   };
   EXPECT_EQ(expected.name, actual.name);
-  EXPECT_EQ(expected.georeferenced, actual.georeferenced);
   ASSERT_EQ(expected.origin.has_value(), actual.origin.has_value());
   if (expected.origin) {
     EXPECT_TRUE(same_double(expected.origin->lat, actual.origin->lat));

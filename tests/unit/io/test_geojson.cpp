@@ -39,7 +39,6 @@ TEST(GeoJson, RandomGraphsRoundTripWithinOneMillimetre) {
     model::Graph graph;
     graph.name = random.any_text();
     graph.origin = model::GeoOrigin{lat(random.engine()), lon(random.engine()), 12.5};
-    graph.georeferenced = true;
     const std::size_t nodes = 1 + random.pick(6);
     for (std::size_t i = 0; i < nodes; ++i)
       graph.nodes.push_back({"n" + std::to_string(i), random.maybe_text(), {metres(random.engine()), metres(random.engine())},
@@ -93,7 +92,6 @@ TEST(GeoJson, WithoutOriginTheFirstNodeIsTheOrigin) {
      "geometry": {"type": "Point", "coordinates": [-97.7280, 30.3863, 10]}}]})";
   const model::Graph graph = parse_geojson(text, "campus.geojson");
   EXPECT_EQ(graph.name, "campus");
-  EXPECT_TRUE(graph.georeferenced);
   ASSERT_TRUE(graph.origin);
   EXPECT_EQ(graph.origin->lat, 30.3863);
   EXPECT_EQ(graph.origin->lon, -97.7285);

@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@ namespace routegraph::io {
 namespace {
 
 using testing::expect_same_graph;
+using ::testing::HasSubstr;
 
 TEST(NativeXml, DocsExampleReadsAndWritesBackByteIdentical) {
   const std::string example = testing::docs_example("xml");
@@ -135,11 +137,20 @@ TEST(NativeXml, KeepsDefectsForValidation) {
 TEST(NativeXml, OriginMakesTheGraphGeoreferenced) {
   const model::Graph graph =
       parse_native(R"(<routegraph version="1"><origin lat="1" lon="2" alt="3.5"/></routegraph>)", "o.rgx");
-  EXPECT_TRUE(graph.georeferenced);
   ASSERT_TRUE(graph.origin);
   EXPECT_EQ(graph.origin->alt, 3.5);
-  // Declared but without origin: kept as declared, validation reports it.
-  EXPECT_TRUE(parse_native(R"(<routegraph version="1" georeferenced="true"/>)", "g.rgx").georeferenced);
+  EXPECT_NE(write_native(graph).find("georeferenced=\"true\""), std::string::npos);  // written beside it
+  // The attribute is read for compatibility: beside an origin, or "false", it changes nothing...
+  EXPECT_TRUE(parse_native(R"(<routegraph version="1" georeferenced="true"><origin lat="1" lon="2"/></routegraph>)", "o.rgx").origin);
+  EXPECT_FALSE(parse_native(R"(<routegraph version="1" georeferenced="false"/>)", "l.rgx").origin);
+  // ... declared without an origin, the file contradicts itself: refused, naming file and line.
+  try {
+    parse_native("<routegraph version=\"1\"\n georeferenced=\"true\"/>", "g.rgx");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("g.rgx:1"));
+    EXPECT_THAT(e.what(), HasSubstr("no <origin>"));
+  }
 }
 
 TEST(NativeXml, AcceptsCommentsDeclarationAndEmptySections) {

@@ -243,14 +243,11 @@ TEST(Checks, NotStronglyConnectedTruncatesLongLists) {
 
 TEST(Checks, GeoOrigin) {
   Graph g = clean_graph();
-  g.georeferenced = true;
-  auto list = issues(g, "geo.*");
-  ASSERT_EQ(list.size(), 1u);
-  EXPECT_EQ(list[0].check_id, "geo.missing_origin");
+  EXPECT_TRUE(issues(g, "geo.*").empty());
   g.origin = routegraph::model::GeoOrigin{30.39, -97.73, 0};
   EXPECT_TRUE(issues(g, "geo.*").empty());
   g.origin->lat = 91;
-  list = issues(g, "geo.*");
+  auto list = issues(g, "geo.*");
   ASSERT_EQ(list.size(), 1u);
   EXPECT_EQ(list[0].check_id, "geo.origin_invalid");
   g.origin->lat = 0;

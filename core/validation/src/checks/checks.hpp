@@ -34,7 +34,6 @@ void duplicate_parallel(const CheckContext& context);
 void unreachable_node(const CheckContext& context);
 void not_strongly_connected(const CheckContext& context);
 // georef.cpp
-void missing_origin(const CheckContext& context);
 void origin_invalid(const CheckContext& context);
 // ambiguity.cpp
 void ambiguity_indistinguishable(const CheckContext& context);

@@ -6,11 +6,6 @@
 
 namespace routegraph::validation::checks {
 
-void missing_origin(const CheckContext& context) {
-  if (context.graph.georeferenced && !context.graph.origin)
-    context.report(Severity::error, "", "the graph is declared geo-referenced but has no origin");
-}
-
 void origin_invalid(const CheckContext& context) {
   const auto& origin = context.graph.origin;
   if (!origin) return;

@@ -68,8 +68,9 @@ struct GeoOrigin {
 
 struct Graph {
   std::string name;                 ///< optional graph name
-  std::optional<GeoOrigin> origin;  ///< set: positions are ENU metres about this origin
-  bool georeferenced = false;       ///< declared geo-referenced (must then carry an origin)
+  /// Set: the graph is geo-referenced, positions are ENU metres about this origin (the one
+  /// source of truth: native XML's `georeferenced` attribute is read and written from it).
+  std::optional<GeoOrigin> origin;
   std::vector<Level> levels;        ///< declared levels, in file order (nodes may name others)
   std::vector<Node> nodes;          ///< in stable (file) order
   std::vector<Corridor> corridors;  ///< in stable (file) order
