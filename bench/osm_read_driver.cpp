@@ -85,7 +85,7 @@ int streets(const char* path, long nodes) {
 
 int read(const char* path) {
   const auto start = std::chrono::steady_clock::now();
-  const auto result = routegraph::importers::read_osm(path);
+  const auto result = routegraph::importers::read_osm_lines(path);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::size_t points = 0;
   for (const auto& line : result.lines) points += line.points.size();

@@ -37,7 +37,7 @@ class LinesReader {
  public:
   LinesReader(std::string_view text, std::string source) : text_(text), source_(std::move(source)) {}
 
-  GeojsonLinesImport read(const GeojsonLinesOptions& options) {
+  GeojsonLines read(const GeojsonLinesOptions& options) {
     const Json root = parse();
     if (!root.is_object()) fail_top("expected a GeoJSON object (FeatureCollection, Feature or geometry)");
     const std::string type = string_member(root, "type");
@@ -181,17 +181,17 @@ class LinesReader {
 
   std::string_view text_;
   std::string source_;
-  GeojsonLinesImport result_;
+  GeojsonLines result_;
 };
 
 }  // namespace
 
-GeojsonLinesImport parse_geojson_lines(std::string_view text, const std::string& source,
+GeojsonLines parse_geojson_lines(std::string_view text, const std::string& source,
                                        const GeojsonLinesOptions& options) {
   return LinesReader(text, source).read(options);
 }
 
-GeojsonLinesImport read_geojson_lines(const std::filesystem::path& path, const GeojsonLinesOptions& options) {
+GeojsonLines read_geojson_lines(const std::filesystem::path& path, const GeojsonLinesOptions& options) {
   return parse_geojson_lines(io::read_file(path), path.string(), options);
 }
 

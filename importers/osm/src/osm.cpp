@@ -95,7 +95,7 @@ class OsmReader {
  public:
   OsmReader(std::string source, const OsmOptions& options) : source_(std::move(source)), options_(options) {}
 
-  OsmImport read(detail::XmlChildStream::Reader reader, std::size_t total_bytes) {
+  OsmLines read(detail::XmlChildStream::Reader reader, std::size_t total_bytes) {
     detail::XmlChildStream stream(std::move(reader), source_, "osm");
     if (options_.progress) stream.on_chunk = [&](std::size_t done) { options_.progress(done, total_bytes); };
     detail::XmlChild child;
@@ -265,7 +265,7 @@ class OsmReader {
     result_.report.lines = result_.lines.size();
   }
 
-  OsmImport finish() {
+  OsmLines finish() {
     resolve_ways();
     result_.origin = choose_origin(result_.lines, options_.origin);
     if (result_.origin) place_in_local_frame(result_.lines, *result_.origin);
@@ -278,12 +278,12 @@ class OsmReader {
   std::vector<NodePosition> nodes_;
   bool nodes_sorted_ = true;
   std::vector<PendingWay> ways_;
-  OsmImport result_;
+  OsmLines result_;
 };
 
 }  // namespace
 
-OsmImport read_osm(const std::filesystem::path& path, const OsmOptions& options) {
+OsmLines read_osm_lines(const std::filesystem::path& path, const OsmOptions& options) {
   const std::string source = path.string();
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) throw InputError(source, "cannot open file");
@@ -312,7 +312,7 @@ OsmImport read_osm(const std::filesystem::path& path, const OsmOptions& options)
   return OsmReader(source, with_progress).read(reader, total);
 }
 
-OsmImport parse_osm(std::string_view text, const std::string& source, const OsmOptions& options) {
+OsmLines parse_osm(std::string_view text, const std::string& source, const OsmOptions& options) {
   std::size_t offset = 0;
   auto reader = [&](char* buffer, std::size_t bytes) -> std::size_t {
     const std::size_t n = std::min(bytes, text.size() - offset);

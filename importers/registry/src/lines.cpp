@@ -2,7 +2,7 @@
 // indoorgml) makes lines, the topology builder (importers/polylines) the graph; the builder's
 // options are the same for the four kinds.
 #include "internal.hpp"
-#include "routegraph/usage_error.hpp"
+#include "routegraph/error.hpp"
 #include "routegraph/importers/geojson_lines.hpp"
 #include "routegraph/importers/indoorgml.hpp"
 #include "routegraph/importers/registry/option_text.hpp"
@@ -49,10 +49,7 @@ ImportResult build(const std::vector<SourceLine>& lines, const std::optional<mod
   ImportResult result;
   result.graph = build_graph(lines, build, &report);
   result.report = std::move(reader);
-  if (origin) {
-    result.graph.origin = *origin;
-    result.graph.georeferenced = true;
-  }
+  if (origin) result.graph.origin = *origin;
   const ReportJson built = to_json(report);  // a named object: items() of a temporary would dangle
   for (const auto& [key, value] : built.items()) result.report[key] = value;
   return result;
@@ -86,7 +83,7 @@ Importer osm_importer() {
       osm.progress = [&](std::size_t done, std::size_t total) {
         if (total > 0) options.progress(static_cast<double>(done) / static_cast<double>(total));
       };
-    OsmImport read = read_osm(input, osm);
+    OsmLines read = read_osm_lines(input, osm);
     ReportJson reader{{"tag_filter", osm.filter.to_string()}};
     const ReportJson counts = to_json(read.report);
     for (const auto& [key, value] : counts.items()) reader[key] = value;
@@ -101,7 +98,7 @@ Importer geojson_importer() {
   importer.run = [](const std::filesystem::path& input, const ImportOptions& options) {
     GeojsonLinesOptions geojson;
     geojson.origin = geo_origin(options);
-    GeojsonLinesImport read = read_geojson_lines(input, geojson);
+    GeojsonLines read = read_geojson_lines(input, geojson);
     // A finished graph (node and corridor features with ids) is read as it is, not rebuilt.
     if (read.report.looks_like_graph_geojson)
       throw InputError(input.string(), "a graph GeoJSON (nodes and corridors), not lines: read it as it is, e.g. "

@@ -22,7 +22,7 @@ std::string line_feature(const std::string& properties, const std::string& coord
          ", \"geometry\": {\"type\": \"LineString\", \"coordinates\": " + coordinates + "}}";
 }
 
-GeojsonLinesImport parse(const std::string& text, const GeojsonLinesOptions& options = {}) {
+GeojsonLines parse(const std::string& text, const GeojsonLinesOptions& options = {}) {
   return parse_geojson_lines(text, "lines.geojson", options);
 }
 

@@ -39,11 +39,11 @@ std::string footway(int id, const std::vector<int>& refs, std::vector<std::pair<
   return way(id, refs, tags);
 }
 
-OsmImport parse(const std::string& text, const OsmOptions& options = {}) {
+OsmLines parse(const std::string& text, const OsmOptions& options = {}) {
   return parse_osm(text, "test.osm", options);
 }
 
-std::size_t dropped(const OsmImport& result, const char* reason) {
+std::size_t dropped(const OsmLines& result, const char* reason) {
   const auto it = result.report.ways_dropped.find(reason);
   return it == result.report.ways_dropped.end() ? 0 : it->second;
 }
@@ -320,12 +320,12 @@ TEST(Osm, ReadsFilesAndNamesThem) {
   {
     std::ofstream(path, std::ios::binary) << whole;
   }
-  EXPECT_EQ(read_osm(path).lines.size(), 1u);
+  EXPECT_EQ(read_osm_lines(path).lines.size(), 1u);
   {
     std::ofstream(path, std::ios::binary) << whole.substr(0, whole.size() / 2);
   }
   try {
-    read_osm(path);
+    read_osm_lines(path);
     ADD_FAILURE() << "truncated file read without error";
   } catch (const InputError& error) {
     EXPECT_EQ(error.source(), path.string());
@@ -333,7 +333,7 @@ TEST(Osm, ReadsFilesAndNamesThem) {
     EXPECT_NE(std::string(error.what()).find("truncated"), std::string::npos) << error.what();
   }
   std::filesystem::remove(path);
-  EXPECT_THROW(read_osm(path), InputError);  // missing file
+  EXPECT_THROW(read_osm_lines(path), InputError);  // missing file
 }
 
 TEST(Osm, BridgesTunnelsAndLayersGiveTheLineItsLayer) {

@@ -29,7 +29,7 @@ double total_length(const std::vector<SourceLine>& lines) {
 TEST(OsmSharedData, TinyFile) {
   const auto path = shared_osm("tiny.osm");
   REQUIRE_SHARED(path);
-  const auto result = read_osm(path);
+  const auto result = read_osm_lines(path);
   EXPECT_EQ(result.report.nodes_read, 3u);
   EXPECT_EQ(result.report.ways_read, 1u);
   EXPECT_EQ(result.report.relations_skipped, 1u);
@@ -47,7 +47,7 @@ TEST(OsmSharedData, TinyFile) {
 TEST(OsmSharedData, CampusLines) {
   const auto path = shared_osm("pickle-research-campus.osm");
   REQUIRE_SHARED(path);
-  const auto result = read_osm(path);
+  const auto result = read_osm_lines(path);
   const auto& report = result.report;
   EXPECT_EQ(report.nodes_read, 11866u);
   EXPECT_EQ(report.ways_read, 1783u);
@@ -70,7 +70,7 @@ TEST(OsmSharedData, CampusLines) {
   // Only footways and paths: far fewer lines.
   OsmOptions walk;
   walk.filter = OsmTagFilter::parse("highway=footway|path|steps");
-  const auto walkways = read_osm(path, walk);
+  const auto walkways = read_osm_lines(path, walk);
   EXPECT_GT(walkways.lines.size(), 20u);
   EXPECT_LT(walkways.lines.size(), 60u);
 }
@@ -78,11 +78,10 @@ TEST(OsmSharedData, CampusLines) {
 TEST(OsmSharedData, CampusBuildsAValidGraph) {
   const auto path = shared_osm("pickle-research-campus.osm");
   REQUIRE_SHARED(path);
-  const auto result = read_osm(path);
+  const auto result = read_osm_lines(path);
   BuildReport build_report;
   model::Graph graph = build_graph(result.lines, BuildOptions{}, &build_report);
   graph.origin = result.origin;
-  graph.georeferenced = true;
   const auto validation = validation::validate(graph);
   for (const auto& issue : validation.issues)
     EXPECT_NE(issue.severity, validation::Severity::error) << issue.check_id << " " << issue.element_id << ": " << issue.message;
@@ -104,7 +103,7 @@ TEST(OsmSharedData, CampusBuildsAValidGraph) {
   // With every highway the campus is one network: nearly all of its ~310 km in one component.
   OsmOptions roads;
   roads.filter = OsmTagFilter::parse("highway");
-  const auto all = read_osm(path, roads);
+  const auto all = read_osm_lines(path, roads);
   const model::Graph road_graph = build_graph(all.lines);
   double road_length = 0.0;
   for (const auto& corridor : road_graph.corridors) road_length += model::corridor_length(road_graph, corridor);

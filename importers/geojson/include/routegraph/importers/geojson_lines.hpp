@@ -38,7 +38,7 @@ struct GeojsonLinesReport {
 };
 
 /// Read lines, in metres in the local frame about `origin`.
-struct GeojsonLinesImport {
+struct GeojsonLines {
   std::vector<SourceLine> lines;           ///< ids "geojson:<id>" or "geojson:<feature index>"
   std::optional<model::GeoOrigin> origin;  ///< unset only if there is no line and none requested
   GeojsonLinesReport report;
@@ -53,10 +53,10 @@ struct GeojsonLinesImport {
 /// Throws InputError naming `source`, the line for JSON syntax errors, and the feature
 /// ("feature 3") for a position that is not [lon, lat] numbers in range, a line with fewer than
 /// two positions, or malformed structure; ContractError for an out-of-range requested origin.
-GeojsonLinesImport parse_geojson_lines(std::string_view text, const std::string& source,
+GeojsonLines parse_geojson_lines(std::string_view text, const std::string& source,
                                        const GeojsonLinesOptions& options = {});
 
 /// Reads a file with parse_geojson_lines. Throws InputError if it cannot be read.
-GeojsonLinesImport read_geojson_lines(const std::filesystem::path& path, const GeojsonLinesOptions& options = {});
+GeojsonLines read_geojson_lines(const std::filesystem::path& path, const GeojsonLinesOptions& options = {});
 
 }  // namespace routegraph::importers

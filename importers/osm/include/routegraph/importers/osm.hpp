@@ -83,7 +83,7 @@ struct OsmReport {
 };
 
 /// A read OSM file: lines in metres in the local frame about `origin`.
-struct OsmImport {
+struct OsmLines {
   std::vector<SourceLine> lines;           ///< ids "osm:way/<id>", in file order
   std::optional<model::GeoOrigin> origin;  ///< the frame's origin; unset only if no line was
                                            ///< kept and none was requested
@@ -95,9 +95,9 @@ struct OsmImport {
 /// files, corrupt or truncated gzip data, malformed or truncated XML, a missing root <osm>, missing ids or coordinates, and
 /// lat/lon out of range ("node 123"); ContractError for an out-of-range requested origin.
 /// Ways filtered out or closed areas are dropped and counted; bad ways as skip_bad_ways says.
-OsmImport read_osm(const std::filesystem::path& path, const OsmOptions& options = {});
+OsmLines read_osm_lines(const std::filesystem::path& path, const OsmOptions& options = {});
 
 /// The same for OSM XML text; `source` names it in errors.
-OsmImport parse_osm(std::string_view text, const std::string& source, const OsmOptions& options = {});
+OsmLines parse_osm(std::string_view text, const std::string& source, const OsmOptions& options = {});
 
 }  // namespace routegraph::importers
