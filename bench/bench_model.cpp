@@ -139,7 +139,6 @@ BENCHMARK(BM_NativeRead)->Arg(316)->Iterations(3)->Unit(benchmark::kMillisecond)
 std::string grid_geojson(std::size_t k) {
   model::Graph graph = grid(k);
   graph.origin = model::GeoOrigin{48.0, 11.0, 0.0};
-  graph.georeferenced = true;
   return io::write_geojson(graph);
 }
 

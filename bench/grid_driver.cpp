@@ -23,7 +23,6 @@ int main(int argc, char** argv) {
   try {
     routegraph::model::Graph graph = routegraph::bench::make_grid(static_cast<std::size_t>(k));
     graph.origin = routegraph::model::GeoOrigin{48.0, 11.0, 0.0};
-    graph.georeferenced = true;
     routegraph::io::write_graph(graph, argv[2]);
     std::printf("%s: %zu nodes, %zu corridors\n", argv[2], graph.nodes.size(), graph.corridors.size());
   } catch (const std::exception& error) {

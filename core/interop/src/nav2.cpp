@@ -281,7 +281,6 @@ class Nav2Reader {
       if (o.is_object() && o.value("lat", Json()).is_number() && o.value("lon", Json()).is_number()) {
         graph.origin = model::GeoOrigin{o["lat"].get<double>(), o["lon"].get<double>(),
                                         o.value("alt", Json(0.0)).is_number() ? o.value("alt", 0.0) : 0.0};
-        graph.georeferenced = true;
       }
     }
     if (document_.contains("routegraph_levels") && document_["routegraph_levels"].is_array())

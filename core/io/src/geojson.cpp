@@ -66,7 +66,6 @@ class GeojsonReader {
     if (!graph.origin) return graph;  // no features at all: nothing to place
     for (std::size_t stage = kNodeStage; stage < errors_.size(); ++stage)
       if (errors_[stage]) throw *errors_[stage];
-    graph.georeferenced = true;
     place(graph);
     return graph;
   }

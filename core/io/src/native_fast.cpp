@@ -246,13 +246,12 @@ class FastReader {
     if (!version || number(*version) != 1.0) give_up();
     model::Graph graph;
     graph.name = optional_text(root, "name").value_or("");
-    graph.georeferenced = optional_boolean(root, "georeferenced").value_or(false);
+    const bool declared = optional_boolean(root, "georeferenced").value_or(false);
     bool seen_nodes = false, seen_corridors = false, seen_levels = false;
     for_each_child(root, [&](const Tag& child) {
       if (child.name == "origin") {
         if (graph.origin) give_up();
         graph.origin = read_origin(child);
-        graph.georeferenced = true;
       } else if (child.name == "levels" && !seen_levels) {
         seen_levels = true;
         child.allow({});
@@ -269,6 +268,7 @@ class FastReader {
         give_up();
       }
     });
+    if (declared && !graph.origin) give_up();  // the full reader names the error
     return graph;
   }
 

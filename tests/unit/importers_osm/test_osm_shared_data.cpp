@@ -29,7 +29,7 @@ double total_length(const std::vector<SourceLine>& lines) {
 TEST(OsmSharedData, TinyFile) {
   const auto path = shared_osm("tiny.osm");
   REQUIRE_SHARED(path);
-  const auto result = read_osm(path);
+  const auto result = read_osm_lines(path);
   EXPECT_EQ(result.report.nodes_read, 3u);
   EXPECT_EQ(result.report.ways_read, 1u);
   EXPECT_EQ(result.report.relations_skipped, 1u);
@@ -49,7 +49,7 @@ TEST(OsmSharedData, CampusLines) {
   REQUIRE_SHARED(path);
   OsmOptions pedestrian;  // the figures of the old default filter (issue 4); walk: below
   pedestrian.filter = OsmTagFilter::pedestrian();
-  const auto result = read_osm(path, pedestrian);
+  const auto result = read_osm_lines(path, pedestrian);
   const auto& report = result.report;
   EXPECT_EQ(report.nodes_read, 11866u);
   EXPECT_EQ(report.ways_read, 1783u);
@@ -72,7 +72,7 @@ TEST(OsmSharedData, CampusLines) {
   // Only footways and paths: far fewer lines.
   OsmOptions walk;
   walk.filter = OsmTagFilter::parse("highway=footway|path|steps");
-  const auto walkways = read_osm(path, walk);
+  const auto walkways = read_osm_lines(path, walk);
   EXPECT_GT(walkways.lines.size(), 20u);
   EXPECT_LT(walkways.lines.size(), 60u);
 }
@@ -82,11 +82,10 @@ TEST(OsmSharedData, CampusBuildsAValidGraph) {
   REQUIRE_SHARED(path);
   OsmOptions pedestrian;
   pedestrian.filter = OsmTagFilter::pedestrian();
-  const auto result = read_osm(path, pedestrian);
+  const auto result = read_osm_lines(path, pedestrian);
   BuildReport build_report;
   model::Graph graph = build_graph(result.lines, BuildOptions{}, &build_report);
   graph.origin = result.origin;
-  graph.georeferenced = true;
   const auto validation = validation::validate(graph);
   for (const auto& issue : validation.issues)
     EXPECT_NE(issue.severity, validation::Severity::error) << issue.check_id << " " << issue.element_id << ": " << issue.message;
@@ -108,7 +107,7 @@ TEST(OsmSharedData, CampusBuildsAValidGraph) {
   // With every highway the campus is one network: nearly all of its ~310 km in one component.
   OsmOptions roads;
   roads.filter = OsmTagFilter::parse("highway");
-  const auto all = read_osm(path, roads);
+  const auto all = read_osm_lines(path, roads);
   const model::Graph road_graph = build_graph(all.lines);
   double road_length = 0.0;
   for (const auto& corridor : road_graph.corridors) road_length += model::corridor_length(road_graph, corridor);
@@ -127,7 +126,7 @@ namespace {
 TEST(OsmSharedData, CampusWalkDefaultIsOneNetwork) {
   const auto path = shared_osm("pickle-research-campus.osm");
   REQUIRE_SHARED(path);
-  const auto result = read_osm(path);
+  const auto result = read_osm_lines(path);
   EXPECT_EQ(result.report.ways_read - result.report.ways_dropped.at(osm_drop::filtered_by_tags), 1187u);  // as OSMnx
   BuildReport build_report;
   model::Graph graph = build_graph(result.lines, BuildOptions{}, &build_report);

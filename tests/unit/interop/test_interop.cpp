@@ -337,7 +337,6 @@ TEST(Graphml, OsmnxShape) {
   EXPECT_NE(text.find("LINESTRING ("), std::string::npos);
   model::Graph local = building();
   local.origin.reset();
-  local.georeferenced = false;
   EXPECT_NE(lint_text(local, Target::graphml).find("no origin"), std::string::npos);
   ExportOptions options;
   options.graphml.utm = false;

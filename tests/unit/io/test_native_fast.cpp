@@ -20,7 +20,7 @@ void expect_fast_equals_full(const std::string& text, const std::string& what) {
   ASSERT_TRUE(fast.has_value()) << what << ": the fast path gave up on\n" << text;
   const model::Graph full = detail::parse_native_full(text, "full.rgx");
   EXPECT_EQ(write_native(*fast), write_native(full)) << what;
-  EXPECT_EQ(fast->georeferenced, full.georeferenced) << what;
+  EXPECT_EQ(fast->origin.has_value(), full.origin.has_value()) << what;
 }
 
 TEST(NativeFast, RandomGraphsReadAsTheFullReaderReadsThem) {
