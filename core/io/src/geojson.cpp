@@ -37,6 +37,7 @@ class GeojsonReader {
       graph.name = it->get<std::string>();
     }
     if (auto it = root.find("origin"); it != root.end()) graph.origin = read_origin(*it);
+    if (auto it = root.find("levels"); it != root.end() && !it->is_null()) graph.levels = read_levels(*it);
     auto features = root.find("features");
     if (features == root.end() || !features->is_array())
       throw InputError(source_, std::nullopt, "top level", "missing \"features\" array");
@@ -99,6 +100,32 @@ class GeojsonReader {
       throw InputError(source_, std::nullopt, "origin",
                        "lat/lon out of range: lat must be in [-90, 90], lon in [-180, 180]");
     return origin;
+  }
+
+  /// "levels": [{"id": "0", "elevation": 0.0, "name": "Ground floor"}, ...]
+  std::vector<model::Level> read_levels(const Json& value) const {
+    if (!value.is_array()) throw InputError(source_, std::nullopt, "levels", "must be an array of {\"id\", \"elevation\", \"name\"}");
+    std::vector<model::Level> levels;
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      const Json& entry = value[i];
+      const std::string element = "levels[" + std::to_string(i) + "]";
+      if (!entry.is_object()) throw InputError(source_, std::nullopt, element, "must be an object {\"id\", \"elevation\", \"name\"}");
+      model::Level level;
+      const auto id = entry.find("id");
+      if (id == entry.end() || !(id->is_string() || id->is_number()))
+        throw InputError(source_, std::nullopt, element, "needs an \"id\" (a string or number)");
+      level.id = id->is_string() ? id->get<std::string>() : id->dump();
+      if (auto it = entry.find("elevation"); it != entry.end() && !it->is_null()) {
+        if (!it->is_number()) throw InputError(source_, std::nullopt, element, "\"elevation\" must be a number (metres)");
+        level.elevation = it->get<double>();
+      }
+      if (auto it = entry.find("name"); it != entry.end() && !it->is_null()) {
+        if (!it->is_string()) throw InputError(source_, std::nullopt, element, "\"name\" must be a string");
+        level.name = it->get<std::string>();
+      }
+      levels.push_back(std::move(level));
+    }
+    return levels;
   }
 
   const Json& properties(const Json& feature, std::size_t index) const {
@@ -202,6 +229,17 @@ class GeojsonReader {
         corridor.provenance.push_back(source.get<std::string>());
       }
     }
+    if (const Json* vertical = optional(feature, index, "vertical", &Json::is_string, "a string")) {
+      const auto kind = model::parse_vertical_kind(vertical->get<std::string>());
+      if (!kind)
+        fail(index, feature, "property \"vertical\" is '" + vertical->get<std::string>() +
+                                 "', not one of lift, stairs, ramp, escalator");
+      corridor.vertical = model::VerticalLink{*kind, ""};
+      if (const Json* shaft = optional(feature, index, "shaft", &Json::is_string, "a string"))
+        corridor.vertical->shaft = shaft->get<std::string>();
+    } else if (optional(feature, index, "shaft", &Json::is_string, "a string")) {
+      fail(index, feature, "property \"shaft\" without \"vertical\" (say which kind of link it is)");
+    }
     const Json& line = coordinates(feature);
     if (!line.is_array() || line.size() < 2) fail(index, feature, "a LineString needs at least 2 positions");
     std::vector<model::Vec2> points;
@@ -268,6 +306,10 @@ OrderedJson corridor_feature(const geo::LocalFrame& frame, const model::Graph& g
   if (corridor.measured_length) properties["length"] = require_finite(*corridor.measured_length, what + " length");
   if (corridor.name) properties["name"] = *corridor.name;
   if (!corridor.provenance.empty()) properties["sources"] = corridor.provenance;
+  if (corridor.vertical) {
+    properties["vertical"] = model::to_string(corridor.vertical->kind);
+    if (!corridor.vertical->shaft.empty()) properties["shaft"] = corridor.vertical->shaft;
+  }
   OrderedJson line = OrderedJson::array();
   for (const auto& point : model::corridor_polyline(graph, corridor)) line.push_back(geo_position(frame, point, what + " point"));
   return feature(std::move(properties), "LineString", std::move(line));
@@ -290,7 +332,18 @@ std::string write_geojson(const model::Graph& graph) {
   std::string out = "{\n  \"type\": \"FeatureCollection\",\n";
   if (!graph.name.empty()) out += "  \"name\": " + OrderedJson(graph.name).dump() + ",\n";
   const OrderedJson origin_json{{"lat", origin.lat}, {"lon", origin.lon}, {"alt", require_finite(origin.alt, "origin alt")}};
-  out += "  \"origin\": " + origin_json.dump() + ",\n  \"features\": [";
+  out += "  \"origin\": " + origin_json.dump() + ",\n";
+  if (!graph.levels.empty()) {
+    OrderedJson levels = OrderedJson::array();
+    for (const model::Level& level : graph.levels) {
+      OrderedJson entry{{"id", level.id}};
+      if (level.elevation) entry["elevation"] = require_finite(*level.elevation, "level '" + level.id + "' elevation");
+      if (level.name) entry["name"] = *level.name;
+      levels.push_back(std::move(entry));
+    }
+    out += "  \"levels\": " + levels.dump() + ",\n";
+  }
+  out += "  \"features\": [";
   bool first = true;
   auto append = [&](const OrderedJson& item) {
     out += first ? "\n    " : ",\n    ";

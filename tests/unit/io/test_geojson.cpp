@@ -136,6 +136,42 @@ TEST(GeoJson, GeometryNotEndingAtItsNodesIsKeptForValidation) {
   EXPECT_EQ(graph.corridors[1].geometry.size(), 2u);
 }
 
+TEST(GeoJson, LevelsAndVerticalLinksRoundTrip) {
+  model::Graph graph = testing::office_graph();
+  graph.levels.push_back({"0", 0.0, std::string("Ground floor")});
+  graph.levels.push_back({"1", 4.5, std::nullopt});
+  graph.levels.push_back({"roof", std::nullopt, std::nullopt});
+  graph.nodes.push_back({"up", std::nullopt, graph.nodes[0].position, std::string("1")});
+  model::Corridor lift;
+  lift.id = "lift";
+  lift.from = graph.nodes[0].id;
+  lift.to = "up";
+  lift.vertical = model::VerticalLink{model::VerticalKind::lift, "L1"};
+  graph.corridors.push_back(lift);
+  lift.id = "stair";
+  lift.vertical = model::VerticalLink{model::VerticalKind::stairs, ""};
+  graph.corridors.push_back(lift);
+  const std::string text = write_geojson(graph);
+  EXPECT_NE(text.find(R"("levels": [{"id":"0","elevation":0.0,"name":"Ground floor"},{"id":"1","elevation":4.5},{"id":"roof"}])"),
+            std::string::npos) << text;
+  EXPECT_NE(text.find(R"("vertical":"lift","shaft":"L1")"), std::string::npos) << text;
+  const model::Graph back = parse_geojson(text, "levels.geojson");
+  expect_same_graph(graph, back, 1e-3);
+  ASSERT_EQ(back.levels.size(), 3u);
+  EXPECT_EQ(back.levels[0].name, "Ground floor");
+  EXPECT_EQ(back.levels[1].elevation, 4.5);
+  EXPECT_FALSE(back.levels[2].elevation);
+  const model::Corridor* up = back.find_corridor("lift");
+  ASSERT_TRUE(up && up->vertical);
+  EXPECT_EQ(up->vertical->kind, model::VerticalKind::lift);
+  EXPECT_EQ(up->vertical->shaft, "L1");
+  ASSERT_TRUE(back.find_corridor("stair")->vertical);
+  EXPECT_EQ(back.find_corridor("stair")->vertical->kind, model::VerticalKind::stairs);
+  EXPECT_TRUE(back.find_corridor("stair")->vertical->shaft.empty());
+  EXPECT_FALSE(back.corridors[0].vertical);
+  EXPECT_EQ(write_geojson(back), text) << "write -> read -> write is stable";
+}
+
 TEST(GeoJson, WritingWithoutOriginIsAContractError) {
   model::Graph graph = testing::office_graph();
   graph.origin.reset();
@@ -223,6 +259,16 @@ INSTANTIATE_TEST_SUITE_P(
                    std::nullopt, "property \"width\" must be a number"},
         BadGeojson{"oneway_text", collection(kNodeA + R"(,{"type":"Feature","properties":{"kind":"corridor","id":"c","from":"a","to":"a","oneway":"yes"},"geometry":{"type":"LineString","coordinates":[[1,2],[1,2]]}})"),
                    std::nullopt, "property \"oneway\" must be true or false"},
+        BadGeojson{"levels_object", R"({"type":"FeatureCollection","levels":{"id":"0"},"features":[]})", std::nullopt,
+                   "levels: must be an array"},
+        BadGeojson{"level_without_id", R"({"type":"FeatureCollection","levels":[{"elevation":3}],"features":[]})", std::nullopt,
+                   "levels[0]: needs an \"id\""},
+        BadGeojson{"level_elevation_text", R"({"type":"FeatureCollection","levels":[{"id":"1","elevation":"3 m"}],"features":[]})",
+                   std::nullopt, "levels[0]: \"elevation\" must be a number"},
+        BadGeojson{"vertical_unknown", collection(kNodeA + R"(,{"type":"Feature","properties":{"kind":"corridor","id":"c","from":"a","to":"a","vertical":"rope"},"geometry":{"type":"LineString","coordinates":[[1,2],[1,2]]}})"),
+                   std::nullopt, "feature #2 (id 'c'): property \"vertical\" is 'rope', not one of lift, stairs, ramp, escalator"},
+        BadGeojson{"shaft_without_vertical", collection(kNodeA + R"(,{"type":"Feature","properties":{"kind":"corridor","id":"c","from":"a","to":"a","shaft":"L1"},"geometry":{"type":"LineString","coordinates":[[1,2],[1,2]]}})"),
+                   std::nullopt, "property \"shaft\" without \"vertical\""},
         BadGeojson{"sources_numbers", collection(kNodeA + R"(,{"type":"Feature","properties":{"kind":"corridor","id":"c","from":"a","to":"a","sources":[1]}, "geometry":{"type":"LineString","coordinates":[[1,2],[1,2]]}})"),
                    std::nullopt, "\"sources\" must be an array of strings"}),
     [](const auto& info) { return std::string(info.param.name); });
