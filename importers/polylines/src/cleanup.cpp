@@ -177,19 +177,33 @@ std::size_t split_at_crossings(WorkGraph& graph) {
 
 void round_and_merge(WorkGraph& graph) {
   const Incidence incidence(graph);
-  std::unordered_map<std::uint64_t, std::size_t> group_of;
+  // Groups per millimetre key; nodes of conflicting levels on one millimetre (a lift's
+  // landings) get groups of their own.
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> groups_of;
   std::vector<std::vector<std::uint32_t>> groups;
   std::vector<Vec2> places;
+  std::vector<int> group_level;
   for (std::uint32_t n = 0; n < graph.nodes.size(); ++n) {
     if (!graph.nodes[n].alive || incidence.degree(n) == 0) continue;
     const Vec2& p = graph.nodes[n].position;
     const auto x = std::llround(p.x() * 1000.0), y = std::llround(p.y() * 1000.0);
+    const Vec2 place(double(x) / 1000.0, double(y) / 1000.0);
+    const int level = graph.nodes[n].level;
     const std::uint64_t key = static_cast<std::uint64_t>(x) * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(y);
-    auto [it, added] = group_of.try_emplace(key, groups.size());
+    std::vector<std::size_t>& candidates = groups_of[key];
     // A hash collision of different millimetres only costs a separate group.
-    if (!added && places[it->second] != Vec2(double(x) / 1000.0, double(y) / 1000.0)) added = true, it->second = groups.size();
-    if (added) groups.emplace_back(), places.emplace_back(double(x) / 1000.0, double(y) / 1000.0);
-    groups[it->second].push_back(n);
+    auto it = std::find_if(candidates.begin(), candidates.end(),
+                           [&](std::size_t g) { return places[g] == place && !levels_conflict(group_level[g], level); });
+    std::size_t g = 0;
+    if (it == candidates.end()) {
+      g = groups.size();
+      candidates.push_back(g);
+      groups.emplace_back(), places.push_back(place), group_level.push_back(level);
+    } else {
+      g = *it;
+      if (!group_level[g]) group_level[g] = level;
+    }
+    groups[g].push_back(n);
   }
   merge_groups(graph, groups, places);
 }

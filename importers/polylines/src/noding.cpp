@@ -16,18 +16,25 @@ constexpr double kShared = 1e-9;    // metres: vertices this close are one verte
 constexpr double kOnVertex = 1e-7;  // metres: a meeting this close to a segment end is at that end
 constexpr std::uint32_t kNoVertex = 0xffffffffu;
 
-// Vertex ids in order of creation; get() returns the existing vertex within kShared.
+// Vertex ids in order of creation; get() returns the existing vertex within kShared whose
+// level does not conflict with the asking line's (points of different levels on top of each
+// other, a lift shaft's landings, stay apart).
 class VertexRegistry {
  public:
   explicit VertexRegistry(std::vector<Vec2>& positions) : positions_(positions), grid_(1e-6) {}
 
-  std::uint32_t get(const Vec2& p) {
+  std::uint32_t get(const Vec2& p, int level) {
     std::uint32_t found = kNoVertex;
     grid_.near(p, kShared, [&](std::uint32_t v) {
-      if ((positions_[v] - p).norm() <= kShared && v < found) found = v;  // lowest id: deterministic
+      if ((positions_[v] - p).norm() <= kShared && !levels_conflict(levels_[v], level) && v < found)
+        found = v;  // lowest id: deterministic
     });
-    if (found != kNoVertex) return found;
+    if (found != kNoVertex) {
+      if (!levels_[found]) levels_[found] = level;
+      return found;
+    }
     positions_.push_back(p);
+    levels_.push_back(level);
     const auto id = static_cast<std::uint32_t>(positions_.size() - 1);
     grid_.insert(p, id);
     return id;
@@ -35,6 +42,7 @@ class VertexRegistry {
 
  private:
   std::vector<Vec2>& positions_;
+  std::vector<int> levels_;  // per vertex: the level of the first levelled line through it
   SpatialGrid grid_;
 };
 
@@ -163,7 +171,7 @@ std::size_t snap_ends(const std::vector<CleanLine>& lines, double tolerance, Ver
       if ((q - positions[b]).norm() <= kOnVertex) {
         target = b;
       } else if ((q - positions[a]).norm() > kOnVertex) {
-        target = registry.get(q);
+        target = registry.get(q, lines[other].level);
         forest.grow(positions.size());
         insertions.push_back({other, j, best_t, q, target});
       }
@@ -205,9 +213,9 @@ Noded node_lines(const std::vector<CleanLine>& lines, double snap_tolerance_m) {
     auto& sequence = noded.sequences[l];
     const auto& points = lines[l].points;
     for (std::uint32_t k = 0; k < points.size(); ++k) {
-      sequence.push_back(registry.get(points[k]));
+      sequence.push_back(registry.get(points[k], lines[l].level));
       for (; next < insertions.size() && insertions[next].line == l && insertions[next].segment == k; ++next) {
-        sequence.push_back(registry.get(insertions[next].point));
+        sequence.push_back(registry.get(insertions[next].point, lines[l].level));
         crossing_vertices.push_back(sequence.back());
       }
     }

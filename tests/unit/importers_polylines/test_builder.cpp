@@ -327,6 +327,42 @@ TEST(BuildGraph, LevelIsKeptAndDifferentLevelsDoNotCross) {
   EXPECT_EQ(build_graph({upper, lower}).corridors.size(), 4u);
 }
 
+TEST(BuildGraph, FloorsDrawnOnTopOfEachOtherShareNoVertexSnapOrCluster) {
+  // Two floors with the same 40 x 20 m corridor loop, exactly on top of each other; a stem
+  // from the top side on each floor (T junctions 2 m apart in plan), and on the upper floor a
+  // spur ending 0.3 m from the lower floor's stem: nothing joins across levels.
+  std::vector<SourceLine> lines;
+  for (const char* level : {"0", "1"}) {
+    SourceLine loop = make_line(std::string("loop-") + level, {{0, 0}, {40, 0}, {40, 20}, {0, 20}, {0, 0}});
+    loop.level = level;
+    lines.push_back(loop);
+  }
+  SourceLine stem0 = make_line("stem-0", {{20, 10}, {20, 20}});
+  SourceLine stem1 = make_line("stem-1", {{22, 12}, {22, 20}});
+  SourceLine spur = make_line("spur-1", {{10, 10}, {19.7, 10}});
+  stem0.level = "0";
+  stem1.level = spur.level = "1";
+  lines.insert(lines.end(), {stem0, stem1, spur});
+  BuildOptions options = keep_all();
+  options.consolidate_tolerance_m = 5.0;
+  BuildReport report;
+  const auto graph = build_graph(lines, options, &report);
+  EXPECT_EQ(report.snapped_ends, 0u);
+  EXPECT_EQ(report.crossings, 2u) << "the two Ts, one per floor";
+  EXPECT_EQ(report.consolidated, 0u);
+  // Floor 0: 4 corners, the stem's T and end; floor 1: the same and the spur's two ends.
+  EXPECT_EQ(graph.nodes.size(), 6u + 8u);
+  std::size_t at_origin = 0;
+  for (const auto& node : graph.nodes) {
+    ASSERT_TRUE(node.level) << node.id;
+    if (node.position.norm() < 1e-9) ++at_origin;
+  }
+  EXPECT_EQ(at_origin, 2u) << "one corner node per level at (0, 0)";
+  for (const auto& c : graph.corridors)
+    EXPECT_EQ(graph.find_node(c.from)->level, graph.find_node(c.to)->level) << c.id << " joins two levels";
+  expect_valid(graph);
+}
+
 TEST(BuildGraph, ACurvedBridgeIsStraightenedLikeAnyLine) {
   // A bridge (layer 1) with a 5 cm wobble over a footway: straightening must not take the
   // bridge-over-footway overlap for a crossing it creates, so the wobble is removed and the
