@@ -62,7 +62,13 @@ std::vector<Instruction> instructions(const Planner& planner, const Route& route
       while (end + 1 < steps.size() && planner.vertical(steps[end + 1].corridor)) ++end;
       flush();
       const std::string& level = planner.level(topology.corridor(steps[end].corridor).to);
-      const std::string what = "take " + into + " to level " + level;
+      // A declared link names its kind and shaft ("take the lift L1 to level 2").
+      const model::VerticalLink* link = planner.vertical_link(next);
+      const std::string what = "take " +
+                               (link ? std::string("the ") + model::to_string(link->kind) +
+                                           (link->shaft.empty() ? "" : " " + link->shaft)
+                                     : into) +
+                               (level.empty() ? std::string() : " to level " + level);
       out.push_back(Instruction{Action::vertical, node, i, at - last, at, 0.0, 0, what, "after " + metres(at - last) + ", " + what});
       last = at;
       continue;

@@ -60,7 +60,9 @@ Planner::Planner(const model::Graph& graph, const model::Topology& topology, Rou
     const model::DirectedCorridor& c = topology.corridor(d);
     if (c.width && *c.width < options_.min_width_m) usable_[d] = 0;
     if (node_avoided[c.from] || node_avoided[c.to]) usable_[d] = 0;
-    vertical_[d] = !levels_[c.from].empty() && !levels_[c.to].empty() && levels_[c.from] != levels_[c.to];
+    // A vertical link: declared (Corridor::vertical), or joining two different levels.
+    vertical_[d] = graph.corridors[c.corridor].vertical.has_value() ||
+                   (!levels_[c.from].empty() && !levels_[c.to].empty() && levels_[c.from] != levels_[c.to]);
     polyline_length_[d] = model::polyline_length(c.polyline);
     if (polyline_length_[d] > 0.0) {
       metric_[d] = c.length / polyline_length_[d];

@@ -269,5 +269,32 @@ TEST(Instructions, VerticalLinkBetweenLevels) {
   EXPECT_EQ(steps[3].what, "arrive at node b");
 }
 
+TEST(Instructions, DeclaredVerticalLinkNamesItsKindAndShaft) {
+  // The same building, but the stairs join nodes without levels: only Corridor::vertical says
+  // that it is a vertical link (no turn penalty, one instruction naming the kind and shaft).
+  model::Graph g;
+  g.nodes = {{"a", std::nullopt, model::Vec2(0, 0), std::nullopt},
+             {"foot", std::nullopt, model::Vec2(10, 0), std::nullopt},
+             {"head", std::nullopt, model::Vec2(10, 5), std::nullopt},
+             {"b", std::nullopt, model::Vec2(0, 5), std::nullopt}};
+  g.corridors = {{"a-foot", "a", "foot"}, {"S1", "foot", "head"}, {"head-b", "head", "b"}};
+  const model::Topology plain(g);
+  RouteOptions options;
+  options.turn_penalty_m_per_deg = 1.0;
+  EXPECT_FALSE(Planner(g, plain, options).vertical(*plain.find_corridor("S1")));
+  g.corridors[1].vertical = model::VerticalLink{model::VerticalKind::stairs, "S1"};
+  const model::Topology t(g);
+  const Planner planner(g, t, options);
+  ASSERT_TRUE(planner.vertical(*t.find_corridor("S1~")));
+  ASSERT_NE(planner.vertical_link(*t.find_corridor("S1")), nullptr);
+  const auto route = planner.plan(Place::at_node(*t.find_node("a")), Place::at_node(*t.find_node("b")));
+  ASSERT_TRUE(route);
+  EXPECT_NEAR(route->cost, route->length_m, 1e-9) << "no turn penalty at a declared stair";
+  const auto steps = instructions(planner, *route);
+  ASSERT_GE(steps.size(), 2u);
+  EXPECT_EQ(steps[1].action, Action::vertical);
+  EXPECT_EQ(steps[1].what, "take the stairs S1") << "its far end has no level to name";
+}
+
 }  // namespace
 }  // namespace routegraph::routing

@@ -89,8 +89,14 @@ class Planner {
 
   /// Whether directed corridor d may be driven (width, avoid list).
   bool usable(model::DirectedIndex d) const { return usable_[d] != 0; }
-  /// True for a vertical link (its nodes carry different levels).
+  /// True for a vertical link: its corridor has Corridor::vertical set, or its nodes carry
+  /// different levels.
   bool vertical(model::DirectedIndex d) const { return vertical_[d] != 0; }
+  /// The declared vertical link (kind, shaft) of directed corridor d; nullptr if none.
+  const model::VerticalLink* vertical_link(model::DirectedIndex d) const {
+    const auto& link = graph_.corridors[topology_.corridor(d).corridor].vertical;
+    return link ? &*link : nullptr;
+  }
   /// The level of node n ("" if none).
   const std::string& level(model::NodeIndex n) const { return levels_[n]; }
   /// Scale of the straight-line heuristic in [0, 1]; 0 means Dijkstra.
