@@ -129,6 +129,11 @@ class RouteLocalizer {
   std::vector<Estimate> alternatives(std::size_t k) const;
   /// Back to the uniform belief (global localization).
   void reset();
+  /// Restarts where the robot leaves `position` (graph frame, metres) along any corridor of
+  /// view() that passes within radius_m, all such corridors equally likely (out of a lift onto
+  /// this level: levels.hpp); the corner detection starts afresh there. No corridor that near:
+  /// as reset(). Defined in levels.cpp.
+  void restart_at(const model::Vec2& position, double radius_m = 1.0);
 
   const RouteGeneralizer& generalizer() const { return generalizer_; }
   /// The topology that corners are matched against: LocalizerOptions::view of the graph given
