@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 #include "routegraph/error.hpp"
 #include "routegraph/io/formats.hpp"
@@ -35,7 +36,9 @@ std::optional<std::vector<Vec2>> drawable_polyline(const model::Graph& graph, co
 /// World (metres, y north) to picture (pixels, y down) mapping.
 class Canvas {
  public:
-  Canvas(const model::Graph& graph, const SvgOptions& options) {
+  /// The extent is that of `extent` (the whole graph: every level panel the same frame).
+  Canvas(const model::Graph& extent, const SvgOptions& options) {
+    const model::Graph& graph = extent;
     double min_x = std::numeric_limits<double>::infinity(), min_y = min_x;
     double max_x = -min_x, max_y = -min_x;
     auto extend = [&](const Vec2& p) {
@@ -220,6 +223,87 @@ void write_overlays(std::string& out, const Canvas& canvas, const SvgOptions& op
   }
 }
 
+// The picture's content (no <svg> element) on a canvas.
+void write_body(std::string& out, const model::Graph& graph, const Canvas& canvas, const SvgOptions& options) {
+  write_corridors(out, graph, canvas, options);
+  write_nodes(out, graph, canvas, options);
+  if (options.junction_angles) write_junction_angles(out, graph, canvas);
+  write_overlays(out, canvas, options);
+  write_scale_bar(out, canvas);
+}
+
+// Levels named by nodes: declared levels first (in order), then the others as first seen.
+std::vector<std::string> levels_in_use(const model::Graph& graph) {
+  std::vector<std::string> used, out;
+  for (const auto& node : graph.nodes)
+    if (node.level && std::find(used.begin(), used.end(), *node.level) == used.end()) used.push_back(*node.level);
+  for (const auto& level : graph.levels)
+    if (std::find(used.begin(), used.end(), level.id) != used.end()) out.push_back(level.id);
+  for (const auto& id : used)
+    if (std::find(out.begin(), out.end(), id) == out.end()) out.push_back(id);
+  return out;
+}
+
+// The nodes of one level (and those without a level), the corridors between them; plus, per
+// node, the vertical links leaving it ("lift L1 to 1").
+model::Graph level_graph(const model::Graph& graph, const std::string& level,
+                         std::vector<std::pair<Vec2, std::string>>& vertical_marks) {
+  model::Graph out;
+  out.name = graph.name;
+  std::unordered_map<std::string, const model::Node*> nodes;
+  for (const auto& node : graph.nodes) nodes.emplace(node.id, &node);
+  auto on_level = [&](const model::Node& n) { return !n.level || *n.level == level; };
+  for (const auto& node : graph.nodes)
+    if (on_level(node)) out.nodes.push_back(node);
+  for (const auto& corridor : graph.corridors) {
+    const auto a = nodes.find(corridor.from), b = nodes.find(corridor.to);
+    if (a == nodes.end() || b == nodes.end()) continue;
+    const bool in_a = on_level(*a->second), in_b = on_level(*b->second);
+    if (in_a && in_b && !corridor.vertical) {
+      out.corridors.push_back(corridor);
+    } else if (in_a != in_b || (corridor.vertical && (in_a || in_b))) {
+      const model::Node& here = in_a ? *a->second : *b->second;
+      const model::Node& there = in_a ? *b->second : *a->second;
+      std::string what = corridor.vertical ? std::string(model::to_string(corridor.vertical->kind)) +
+                                                 (corridor.vertical->shaft.empty() ? "" : " " + corridor.vertical->shaft)
+                                           : "corridor " + corridor.id;
+      vertical_marks.emplace_back(here.position, what + " to " + there.level.value_or("?"));
+    }
+  }
+  return out;
+}
+
+std::string level_title(const model::Graph& graph, const std::string& level) {
+  std::string title = "level " + level;
+  if (const model::Level* declared = graph.find_level(level)) {
+    if (declared->name) title += " " + *declared->name;
+    if (declared->elevation) title += " (" + detail::format_trimmed(*declared->elevation, 2) + " m)";
+  }
+  return title;
+}
+
+void write_vertical_marks(std::string& out, const Canvas& canvas, const std::vector<std::pair<Vec2, std::string>>& marks) {
+  out += "  <g id=\"vertical-links\" font-family=\"sans-serif\" font-size=\"10\" fill=\"#6c3483\">\n";
+  for (const auto& [position, text] : marks) {
+    if (!finite(position)) continue;
+    const Vec2 p = canvas.to_pixels(position);
+    out += "    <rect x=\"" + px(p.x() - 5.0) + "\" y=\"" + px(p.y() - 5.0) +
+           "\" width=\"10\" height=\"10\" fill=\"none\" stroke=\"#6c3483\" stroke-width=\"1.5\"/>\n";
+    out += "    <text x=\"" + px(p.x() + 7.0) + "\" y=\"" + px(p.y() + 12.0) + "\">" + detail::xml_escape(text) + "</text>\n";
+  }
+  out += "  </g>\n";
+}
+
+// Group ids of one panel get the panel's prefix, so that the document's ids stay unique.
+std::string prefixed_ids(const std::string& body, const std::string& prefix) {
+  std::string out;
+  const std::string key = " id=\"";
+  std::size_t at = 0;
+  for (std::size_t found; (found = body.find(key, at)) != std::string::npos; at = found + key.size())
+    out += body.substr(at, found + key.size() - at) + prefix;
+  return out + body.substr(at);
+}
+
 }  // namespace
 
 std::string write_svg(const model::Graph& graph, const SvgOptions& options) {
@@ -229,20 +313,46 @@ std::string write_svg(const model::Graph& graph, const SvgOptions& options) {
     throw ContractError("SvgOptions::margin_m must be finite and >= 0");
   if (!std::isfinite(options.default_width_m) || options.default_width_m <= 0.0)
     throw ContractError("SvgOptions::default_width_m must be finite and > 0");
+  const std::vector<std::string> levels = levels_in_use(graph);
+  if (options.level && std::find(levels.begin(), levels.end(), *options.level) == levels.end())
+    throw ContractError("no node is on level '" + *options.level + "'" +
+                        (levels.empty() ? std::string(" (the graph has no levels)") : ""));
+  std::vector<std::string> panels;
+  if (options.level) panels = {*options.level};
+  else if (levels.size() >= 2 && options.level_panels) panels = levels;
   const Canvas canvas(graph, options);
-  const std::string width = px(canvas.width_px()), height = px(canvas.height_px());
+  constexpr double kGap = 20.0, kTitle = 24.0;
+  const double panel_count = panels.empty() ? 1.0 : static_cast<double>(panels.size());
+  const double title_px = panels.empty() ? 0.0 : kTitle;
+  const std::string width = px(canvas.width_px() * panel_count + kGap * (panel_count - 1.0));
+  const std::string height = px(canvas.height_px() + title_px);
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + width + "\" height=\"" + height + "\" viewBox=\"0 0 " +
          width + " " + height + "\">\n";
   out += "  <title>" + detail::xml_escape(graph.name.empty() ? "route graph" : graph.name) + "</title>\n";
   out += "  <desc>" + std::to_string(graph.nodes.size()) + " nodes, " + std::to_string(graph.corridors.size()) +
-         " corridors; " + detail::format_trimmed(canvas.scale(), 4) + " px per metre, north up</desc>\n";
+         " corridors; " + detail::format_trimmed(canvas.scale(), 4) + " px per metre, north up" +
+         (panels.empty() ? std::string() : "; " + std::to_string(panels.size()) + " level panel(s)") + "</desc>\n";
   out += "  <rect x=\"0\" y=\"0\" width=\"" + width + "\" height=\"" + height + "\" fill=\"white\"/>\n";
-  write_corridors(out, graph, canvas, options);
-  write_nodes(out, graph, canvas, options);
-  if (options.junction_angles) write_junction_angles(out, graph, canvas);
-  write_overlays(out, canvas, options);
-  write_scale_bar(out, canvas);
+  if (panels.empty()) {
+    write_body(out, graph, canvas, options);
+  } else {
+    // One panel per level, side by side, each in the whole graph's frame and scale.
+    for (std::size_t k = 0; k < panels.size(); ++k) {
+      std::vector<std::pair<Vec2, std::string>> marks;
+      const model::Graph level = level_graph(graph, panels[k], marks);
+      std::string body;
+      write_body(body, level, canvas, options);
+      write_vertical_marks(body, canvas, marks);
+      const std::string id = "level-" + panels[k];
+      out += "  <g id=\"" + detail::xml_escape(id) + "\" transform=\"translate(" +
+             px(static_cast<double>(k) * (canvas.width_px() + kGap)) + "," + px(title_px) + ")\">\n";
+      out += "  <text x=\"10\" y=\"-8\" font-family=\"sans-serif\" font-size=\"14\" font-weight=\"bold\" fill=\"" +
+             std::string(kTextColour) + "\">" + detail::xml_escape(level_title(graph, panels[k])) + "</text>\n";
+      out += prefixed_ids(body, detail::xml_escape(id) + "-");
+      out += "  </g>\n";
+    }
+  }
   out += "</svg>\n";
   return out;
 }

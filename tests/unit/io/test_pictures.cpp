@@ -162,5 +162,41 @@ TEST(Dot, EscapesBackslashesAndQuotesInIds) {
   EXPECT_NE(text.find("\"say \\\"hi\\\"\" -> \"back\\\\slash\""), std::string::npos) << text;
 }
 
+TEST(Svg, OnePanelPerLevelOrOnlyTheOneAsked) {
+  model::Graph graph;
+  graph.levels = {{"0", 0.0, std::string("Ground")}, {"1", 4.0, std::nullopt}};
+  graph.nodes = {{"a0", std::nullopt, {0, 0}, std::string("0")}, {"b0", std::nullopt, {40, 0}, std::string("0")},
+                 {"a1", std::nullopt, {0, 0}, std::string("1")}, {"b1", std::nullopt, {0, 20}, std::string("1")}};
+  model::Corridor lift;
+  lift.id = "lift", lift.from = "a0", lift.to = "a1", lift.measured_length = 4.0;
+  lift.vertical = model::VerticalLink{model::VerticalKind::lift, "L1"};
+  graph.corridors = {{"c0", "a0", "b0"}, {"c1", "a1", "b1"}, lift};
+  const std::string both = write_svg(graph);
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.Parse(both.c_str()), tinyxml2::XML_SUCCESS) << both;
+  EXPECT_NE(both.find("<g id=\"level-0\""), std::string::npos);
+  EXPECT_NE(both.find("<g id=\"level-1\""), std::string::npos);
+  EXPECT_NE(both.find("level 0 Ground (0 m)"), std::string::npos) << both;
+  EXPECT_NE(both.find("id=\"level-1-corridors\""), std::string::npos) << "ids stay unique";
+  EXPECT_NE(both.find("lift L1 to 1"), std::string::npos);
+  EXPECT_NE(both.find("lift L1 to 0"), std::string::npos);
+  SvgOptions only;
+  only.level = "1";
+  const std::string one = write_svg(graph, only);
+  EXPECT_EQ(one.find("level-0"), std::string::npos);
+  EXPECT_NE(one.find("<title>c1</title>"), std::string::npos);
+  EXPECT_EQ(one.find("<title>c0</title>"), std::string::npos);
+  only.level = "7";
+  EXPECT_THROW(write_svg(graph, only), ContractError);
+  SvgOptions flat;
+  flat.level_panels = false;
+  EXPECT_EQ(write_svg(graph, flat).find("level-0"), std::string::npos);
+  // One level only (a floor label on every node): drawn as before, no panel.
+  for (auto& n : graph.nodes) n.level = "0";
+  graph.levels.clear();
+  graph.corridors.pop_back();
+  EXPECT_EQ(write_svg(graph).find("level-0"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace routegraph::io

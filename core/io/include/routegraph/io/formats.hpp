@@ -52,9 +52,16 @@ struct SvgOptions {
   bool junction_angles = false;   ///< write each junction's turn angle near its node
   double default_width_m = 1.0;   ///< drawing width for corridors without a width
   std::vector<SvgOverlay> overlays; ///< drawn last, in order, with a legend
+  /// Draw only this level: its nodes (and nodes without a level), the corridors between them,
+  /// a mark where a vertical link leaves. ContractError if no node is on it.
+  std::optional<std::string> level;
+  /// A graph whose nodes name 2 or more levels is drawn as one panel per level, side by side
+  /// in one frame and scale (groups `level-L`, their inner ids prefixed `level-L-`); false:
+  /// every level in one plane, as for a one-level graph.
+  bool level_panels = true;
 };
 /// SVG picture to scale: corridors as strokes of their width, one-way ones with an arrow, nodes
-/// as dots. y is flipped so that north is up.
+/// as dots. y is flipped so that north is up. Graphs with levels: see SvgOptions::level.
 std::string write_svg(const model::Graph& graph, const SvgOptions& options = {});
 /// GraphViz DOT: a digraph with one edge per directed corridor, labelled with its length, and
 /// node positions as pos="x,y!" attributes (points = metres) for neato -n.
