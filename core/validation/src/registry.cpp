@@ -99,6 +99,12 @@ Registry builtin_registry() {
   registry.add({"topology.unreachable_node", warning, "node outside the largest connected component", unreachable_node});
   registry.add({"topology.not_strongly_connected", warning, "parts that cannot be driven both ways (one-way, dead ends)",
                 not_strongly_connected});
+  // Levels and vertical links.
+  registry.add({"levels.vertical_same_level", error, "a vertical link (lift, stairs, ...) between nodes of one level, or a node without a level",
+                vertical_same_level});
+  registry.add({"levels.lift_misaligned", warning, "a lift's nodes more than 0.1 m apart in the plan across levels", lift_misaligned});
+  registry.add({"levels.unreachable_level", warning, "a level no corridor joins to the others, or without nodes", unreachable_level});
+  registry.add({"levels.undeclared_level", warning, "nodes name a level the graph does not declare", undeclared_level});
   // Geo-referencing.
   registry.add({"geo.missing_origin", error, "declared geo-referenced without an origin", missing_origin});
   registry.add({"geo.origin_invalid", error, "origin latitude/longitude out of range or not finite", origin_invalid});

@@ -33,7 +33,7 @@ TEST(LargeGraphs, GridOfHundredThousandNodesValidates) {
     }
   const Report report = validate(g);
   EXPECT_EQ(report.errors, 0u);
-  EXPECT_EQ(report.checks_run.size(), 21u);
+  EXPECT_EQ(report.checks_run.size(), 25u);
   EXPECT_EQ(count_of(report, "internal.check_failed"), 0u);
   EXPECT_EQ(count_of(report, "geometry.crossing_without_node"), 0u);
   EXPECT_EQ(count_of(report, "topology.unreachable_node"), 0u);

@@ -84,7 +84,8 @@ TEST(Registry, BuiltinRegistryHasEveryDocumentedCheck) {
       "node.coordinate_invalid", "node.coincident", "corridor.length_invalid", "corridor.length_implausible",
       "corridor.width_invalid", "corridor.width_implausible", "corridor.geometry_endpoint_mismatch",
       "corridor.length_mismatch", "corridor.self_loop", "corridor.duplicate_parallel", "topology.unreachable_node",
-      "topology.not_strongly_connected", "geo.missing_origin", "geo.origin_invalid",
+      "topology.not_strongly_connected", "levels.vertical_same_level", "levels.lift_misaligned",
+      "levels.unreachable_level", "levels.undeclared_level", "geo.missing_origin", "geo.origin_invalid",
       "geometry.crossing_without_node", "ambiguity.indistinguishable", "ambiguity.summary"};
   EXPECT_EQ(ids(r.select("")), expected);
   for (const Check& c : r.checks()) EXPECT_FALSE(c.description.empty()) << c.id;

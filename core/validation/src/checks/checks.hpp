@@ -36,6 +36,11 @@ void not_strongly_connected(const CheckContext& context);
 // georef.cpp
 void missing_origin(const CheckContext& context);
 void origin_invalid(const CheckContext& context);
+// levels.cpp
+void vertical_same_level(const CheckContext& context);
+void lift_misaligned(const CheckContext& context);
+void unreachable_level(const CheckContext& context);
+void undeclared_level(const CheckContext& context);
 // ambiguity.cpp
 void ambiguity_indistinguishable(const CheckContext& context);
 void ambiguity_summary(const CheckContext& context);

@@ -27,6 +27,8 @@ void length_invalid(const CheckContext& context) {
       context.report(Severity::error, corridor.id,
                      "measured length " + metres(*corridor.measured_length) + " is not a positive finite length");
     const auto geometric = geometric_length(context, corridor);
+    // A lift is a point in the plan: a vertical link's length is its measured length.
+    if (corridor.vertical && corridor.measured_length && geometric && *geometric == 0.0) continue;
     if (geometric && !positive_finite(*geometric))
       context.report(Severity::error, corridor.id,
                      "geometric length " + metres(*geometric) + " is not a positive finite length");
@@ -80,6 +82,7 @@ void length_mismatch(const CheckContext& context) {
   const Options& o = context.options;
   for (const model::Corridor& corridor : context.graph.corridors) {
     if (!corridor.measured_length || !positive_finite(*corridor.measured_length)) continue;
+    if (corridor.vertical) continue;  // stairs, lifts: the measured length climbs, the plan does not
     const auto geometric = geometric_length(context, corridor);
     if (!geometric || !positive_finite(*geometric)) continue;  // corridor.length_invalid
     const double difference = std::fabs(*corridor.measured_length - *geometric);

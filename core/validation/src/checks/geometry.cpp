@@ -54,6 +54,8 @@ void coincident_nodes(const CheckContext& context) {
           if (reported == kMaxPartnersReported) break;
           const std::size_t j = std::get<2>(*it);
           if (nodes[i].id == nodes[j].id) continue;  // id.duplicate_node
+          // Floors on top of each other (a lift's landings): not coincident.
+          if (nodes[i].level && nodes[j].level && *nodes[i].level != *nodes[j].level) continue;
           const double apart = (nodes[i].position - nodes[j].position).norm();
           if (apart >= distance) continue;
           ++reported;

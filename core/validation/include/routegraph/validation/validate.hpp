@@ -27,6 +27,7 @@ struct Options {
   double max_abs_coordinate_m = 1.0e7;       ///< |x|, |y| beyond this: error (out of range)
   AmbiguityOptions ambiguity;                ///< signature tolerances, corners considered
   double parallel_length_ratio = 0.10;       ///< duplicate_parallel: lengths within this ratio
+  double lift_alignment_m = 0.1;             ///< levels.lift_misaligned: a shaft's nodes within this in the plan
 };
 
 /// The data a check sees. `report` appends an Issue carrying the running check's id.
