@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -79,7 +80,11 @@ class NetworkReader {
   void walk(const XMLElement& element, const char* srs) {
     if (const char* here = attribute(element, "srsName")) srs = here;
     const std::string_view name = local_name(element.Name());
-    if (name == "primalSpaceFeatures") return;  // cells and boundaries: not the network
+    if (name == "cellSpaceMember") {  // a cell: its attributes, not its solid
+      for (const XMLElement* c = element.FirstChildElement(); c; c = c->NextSiblingElement()) read_cell(*c);
+      return;
+    }
+    if (name == "cellSpaceBoundaryMember") return;  // boundaries: not read
     if (name == "State") return read_state(element, srs);
     if (name == "Transition") return read_transition(element, srs);
     for (const XMLElement* c = element.FirstChildElement(); c; c = c->NextSiblingElement()) walk(*c, srs);
@@ -122,6 +127,31 @@ class NetworkReader {
     return point_of(v, 0, static_cast<int>(v.size()));
   }
 
+  static std::optional<std::string> text_of(const XMLElement& parent, std::string_view name) {
+    const XMLElement* c = child(parent, name);
+    if (!c || !c->GetText()) return std::nullopt;
+    std::string text = c->GetText();
+    const auto first = text.find_first_not_of(" \t\r\n");
+    if (first == std::string::npos) return std::nullopt;
+    return text.substr(first, text.find_last_not_of(" \t\r\n") - first + 1);
+  }
+
+  void read_cell(const XMLElement& element) {
+    IndoorCell cell;
+    cell.line = element.GetLineNum();
+    const char* id = attribute(element, "id");
+    if (!id || !*id) return;  // a cell nothing can refer to
+    cell.id = id;
+    cell.type = std::string(local_name(element.Name()));
+    cell.name = text_of(element, "name");
+    cell.description = text_of(element, "description");
+    cell.cell_class = text_of(element, "class");
+    cell.function = text_of(element, "function");
+    cell.usage = text_of(element, "usage");
+    cell.level = text_of(element, "level");
+    network_.cells.push_back(std::move(cell));
+  }
+
   void read_state(const XMLElement& element, const char* srs) {
     IndoorState state;
     state.line = element.GetLineNum();
@@ -130,6 +160,7 @@ class NetworkReader {
     state.id = id;
     if (const XMLElement* name = child(element, "name"); name && name->GetText()) state.name = name->GetText();
     if (const XMLElement* duality = child(element, "duality")) state.duality = href_target(attribute(*duality, "href"));
+    state.description = text_of(element, "description");
     if (const XMLElement* geometry = child(element, "geometry")) {
       const XMLElement* point = child(*geometry, "Point");
       if (!point) fail(element, "State geometry is not a gml:Point");
@@ -148,6 +179,8 @@ class NetworkReader {
     const char* id = attribute(element, "id");
     if (!id || !*id) fail(element, "Transition without gml:id");
     transition.id = id;
+    transition.name = text_of(element, "name");
+    transition.description = text_of(element, "description");
     std::vector<std::string> ends;
     for (const XMLElement* c = element.FirstChildElement(); c; c = c->NextSiblingElement()) {
       const std::string_view name = local_name(c->Name());

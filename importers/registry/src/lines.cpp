@@ -1,6 +1,7 @@
-// The line kinds: osm, geojson, svg, indoorgml. A reader (importers/osm, geojson, svg,
-// indoorgml) makes lines, the topology builder (importers/polylines) the graph; the builder's
-// options are the same for the four kinds.
+// The line kinds: osm, geojson, svg. A reader (importers/osm, geojson, svg) makes lines, the
+// topology builder (importers/polylines) the graph; the builder's options are the same for
+// the three kinds. indoorgml (here too, for its reader's kinship) takes the network as
+// authored (importers/indoorgml indoorgml_graph), without the builder.
 #include "internal.hpp"
 #include "routegraph/usage_error.hpp"
 #include "routegraph/importers/geojson_lines.hpp"
@@ -141,21 +142,33 @@ Importer svg_importer() {
 }
 
 Importer indoorgml_importer() {
-  OptionSpec level = typed("--level", "LEVEL", "import only this level (levels from the states' heights)",
+  OptionSpec level = typed("--level", "LEVEL", "import only this level (its States and the Transitions within it)",
                            [](ImportOptions& o) { return &o.indoorgml_level; });
   level.default_note = "every level";
   OptionSpec zone = typed("--utm-zone", "ZONE", "UTM zone (1-60) of coordinates without a CRS",
                           [](ImportOptions& o) { return &o.indoorgml_utm_zone; });
   zone.min = 1;
   zone.max = 60;
-  Importer importer = line_kind("indoorgml", "IndoorGML 1.0.3 navigation network (States, Transitions)",
-                                "IndoorGML 1.0.3 file", {level, zone});
+  OptionSpec crossings = typed("--node-crossings", "",
+                               "add a node where Transitions of one level cross in the plan (never across levels)",
+                               [](ImportOptions& o) { return &o.indoorgml_node_crossings; });
+  // As authored: States are nodes, Transitions corridors; the topology builder is not used,
+  // so its options are not this kind's.
+  Importer importer{"indoorgml", "IndoorGML 1.0.3 navigation network as authored (States -> nodes, Transitions -> corridors, levels, lifts, stairs)",
+                    "IndoorGML 1.0.3 file", {level, zone, crossings}, {}};
   importer.run = [](const std::filesystem::path& input, const ImportOptions& options) {
     IndoorGmlOptions gml;
     gml.only_level = options.indoorgml_level;
     gml.utm_zone = options.indoorgml_utm_zone;
-    IndoorGmlLines read = read_indoorgml_lines(input, gml);
-    return build(read.lines, read.origin, options, to_json(read));
+    gml.node_crossings = options.indoorgml_node_crossings;
+    IndoorGmlGraph read = read_indoorgml_graph(input, gml);
+    ImportResult result;
+    result.graph = std::move(read.graph);
+    if (options.default_width_m)
+      for (model::Corridor& c : result.graph.corridors)
+        if (!c.width) c.width = options.default_width_m;
+    result.report = to_json(read);
+    return result;
   };
   return importer;
 }

@@ -59,6 +59,19 @@ ReportJson to_json(const IndoorGmlLines& gml) {
           {"lines", gml.lines.size()}, {"level_heights_m", gml.level_heights}};
 }
 
+ReportJson to_json(const IndoorGmlGraph& gml) {
+  ReportJson levels = ReportJson::array();
+  for (const model::Level& level : gml.graph.levels) levels.push_back(level.id);
+  return {{"states", gml.states},
+          {"transitions", gml.transitions},
+          {"merged_reverse", gml.merged_reverse},
+          {"isolated_states", gml.isolated_states},
+          {"vertical_links", gml.vertical_links},
+          {"crossings", gml.crossings},
+          {"levels", levels},
+          {"level_heights_m", gml.level_heights}};
+}
+
 ReportJson to_json(const OccupancyImport& result) {
   const auto& s = result.stats;
   const auto& q = result.quality;

@@ -58,13 +58,14 @@ struct ImportOptions {
   /// Progress of long work in [0, 1]; may be empty.
   std::function<void(double fraction)> progress;
 
-  // --- osm, geojson, svg, indoorgml: the topology builder (importers/polylines)
+  // --- osm, geojson, svg: the topology builder (importers/polylines); indoorgml: as authored
   BuildOptions build;                     ///< keep_largest_component is set from keep_all_components
   bool keep_all_components = false;
   OsmTagFilter osm_tags = OsmTagFilter::pedestrian();
   SvgLineOptions svg;                     ///< svg: scale, control points, curve flattening
   std::optional<std::string> indoorgml_level;      ///< indoorgml: only this level
   std::optional<int> indoorgml_utm_zone;           ///< indoorgml: UTM zone without a CRS
+  bool indoorgml_node_crossings = false;           ///< indoorgml: node crossings within each level
 
   // --- occupancy, walls
   OccupancyOptions occupancy;

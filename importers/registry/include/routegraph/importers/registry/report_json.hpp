@@ -19,6 +19,9 @@ ReportJson to_json(const GeojsonLinesReport& report);
 ReportJson to_json(const SvgLines& lines);
 /// states, transitions, merged_reverse, lines, level_heights_m.
 ReportJson to_json(const IndoorGmlLines& lines);
+/// indoorgml (as authored): states, transitions, merged_reverse, isolated_states,
+/// vertical_links, crossings (made by --node-crossings), levels [ids], level_heights_m.
+ReportJson to_json(const IndoorGmlGraph& graph);
 /// free_cells ... corridor_lines (the stats), then quality {free_share, ..., passed}.
 ReportJson to_json(const OccupancyImport& result);
 /// scale_m_per_unit, scale_from, boundary, boundary_from, boundaries, walls, obstacles,
