@@ -163,11 +163,11 @@ Importer indoorgml_importer() {
     gml.node_crossings = options.indoorgml_node_crossings;
     IndoorGmlGraph read = read_indoorgml_graph(input, gml);
     ImportResult result;
+    result.report = to_json(read);  // before the graph moves out: the report lists its levels
     result.graph = std::move(read.graph);
     if (options.default_width_m)
       for (model::Corridor& c : result.graph.corridors)
         if (!c.width) c.width = options.default_width_m;
-    result.report = to_json(read);
     return result;
   };
   return importer;
