@@ -35,6 +35,11 @@ void unreachable_node(const CheckContext& context);
 void not_strongly_connected(const CheckContext& context);
 // georef.cpp
 void origin_invalid(const CheckContext& context);
+// levels.cpp
+void vertical_same_level(const CheckContext& context);
+void lift_misaligned(const CheckContext& context);
+void unreachable_level(const CheckContext& context);
+void undeclared_level(const CheckContext& context);
 // ambiguity.cpp
 void ambiguity_indistinguishable(const CheckContext& context);
 void ambiguity_summary(const CheckContext& context);

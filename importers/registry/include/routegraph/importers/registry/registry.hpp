@@ -63,7 +63,7 @@ struct ImportOptions {
   /// reports each under "stages". Empty (the default): none.
   Pipeline stages;
 
-  // --- osm, geojson, svg, indoorgml: the topology builder (importers/polylines)
+  // --- osm, geojson, svg: the topology builder (importers/polylines); indoorgml: as authored
   BuildOptions build;                     ///< keep_largest_component is set from keep_all_components
   bool keep_all_components = false;
   std::string osm_network = "walk";       ///< osm: OSMnx network preset (OsmTagFilter::network)
@@ -71,6 +71,7 @@ struct ImportOptions {
   SvgLineOptions svg;                     ///< svg: scale, control points, curve flattening
   std::optional<std::string> indoorgml_level;      ///< indoorgml: only this level
   std::optional<int> indoorgml_utm_zone;           ///< indoorgml: UTM zone without a CRS
+  bool indoorgml_node_crossings = false;           ///< indoorgml: node crossings within each level
 
   // --- occupancy, walls
   OccupancyOptions occupancy;
