@@ -189,7 +189,6 @@ IndoorGmlGraph indoorgml_graph(const IndoorNetwork& network, const std::string& 
   auto kept = [&](const std::string& state) { return !options.only_level || level_of(state) == options.only_level; };
   model::Graph& graph = out.graph;
   graph.origin = frame.origin();
-  graph.georeferenced = graph.origin.has_value();
   for (const model::Level& level : levels.levels)
     if (!options.only_level || level.id == *options.only_level) graph.levels.push_back(level);
   out.level_heights = levels.heights();
