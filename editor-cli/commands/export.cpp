@@ -1,6 +1,7 @@
 // routegraph export FORMAT GRAPH -o OUT: pictures (svg, dot), graph GeoJSON, and the formats of
 // other tools (core/interop: nav2, rmf, rmf-building, graphml, node-link, lif), each checked by
 // its target's lint before anything is written.
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
@@ -17,6 +18,7 @@ struct ExportOptions {
   std::string graph;
   std::string output;
   double scale = 0.0;  // svg: pixels per metre, 0 = automatic
+  std::string level;   // svg: draw only this level (empty: one panel per level)
   bool junction_angles = false;
   bool no_labels = false;
   interop::ExportOptions interop;
@@ -48,6 +50,13 @@ int run_export(ExportOptions options, const Context& context) {
     svg.pixels_per_metre = options.scale;
     svg.junction_angles = options.junction_angles;
     svg.node_labels = !options.no_labels;
+    if (!options.level.empty()) {
+      const bool named = std::any_of(graph.nodes.begin(), graph.nodes.end(),
+                                     [&](const model::Node& n) { return n.level == options.level; });
+      if (!named && !graph.find_level(options.level))
+        throw UsageError("--level " + options.level + ": no node of " + options.graph + " is on that level");
+      svg.level = options.level;
+    }
     content = io::write_svg(graph, svg);
   } else if (options.format == "dot") {
     content = io::write_dot(graph);
@@ -81,6 +90,7 @@ Registration register_export(CLI::App& app, const Context& context) {
             ->check(CLI::PositiveNumber);
         sub.add_flag("--junction-angles", o.junction_angles, "svg: write each junction's turn angle");
         sub.add_flag("--no-labels", o.no_labels, "svg: no node labels");
+        sub.add_option("--level", o.level, "svg: draw only this level (default: one panel per level)");
         sub.add_option("--frame", o.interop.nav2.frame, "nav2: the nodes' TF frame (default: map)");
         sub.add_option("--turn-penalty", o.interop.nav2.turn_penalty_m,
                        "nav2: metres added to the cost of edges leaving a junction (default: 0)")
