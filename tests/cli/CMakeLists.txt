@@ -18,6 +18,12 @@ foreach(fixture IN LISTS fixtures)
   set_tests_properties(cli.${command}.${name} PROPERTIES LABELS cli TIMEOUT 60)
 endforeach()
 
+# Issue 14: the three-level building through IndoorGML import, validation, every export and back.
+add_test(NAME cli.levels-chain
+         COMMAND ${BASH_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/levels-chain-test.sh $<TARGET_FILE:routegraph>
+                 ${CMAKE_CURRENT_BINARY_DIR}/levels-chain-out)
+set_tests_properties(cli.levels-chain PROPERTIES LABELS cli TIMEOUT 300)
+
 # The README's main job, end to end (scripts/main-job.sh).
 add_test(NAME cli.main-job
          COMMAND ${BASH_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/main-job-test.sh $<TARGET_FILE:routegraph>
