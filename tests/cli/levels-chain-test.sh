@@ -12,8 +12,9 @@ rm -rf "$out" && mkdir -p "$out"
 fail() { echo "levels chain: $*" >&2; exit 1; }
 
 "$rg" -q import indoorgml "$gml" -o "$out/b.rgx"
-"$rg" -q validate "$out/b.rgx" --json "$out/validation.json" || fail "the imported building does not validate"
-"$rg" -q info "$out/b.rgx" --json "$out/info.json"
+"$rg" -q validate "$out/b.rgx" --json > "$out/validation.json" || fail "the imported building does not validate"
+"$rg" -q info "$out/b.rgx" --json > "$out/info.json"
+grep -q '"levels"' "$out/info.json" || fail "info reports no levels"
 count() {  # FILE -> "levels vertical-links lifts stairs nodes" of a native graph
   "$python" - "$1" <<'PY'
 import sys, xml.etree.ElementTree as ET
@@ -35,8 +36,7 @@ PY
 "$rg" -q import rmf "$out/b.nav.yaml" -o "$out/rmf.rgx" --force
 [ "$(count "$out/rmf.rgx")" = "3 2 2 0 12" ] || fail "rmf round trip: $(count "$out/rmf.rgx")"
 # Written for tools that are not read back here: GraphML (OSMnx), LIF, the RMF building map.
-"$rg" -q export graphml "$out/b.rgx" -o "$out/b.graphml" --local 2>/dev/null \
-  || "$rg" -q export graphml "$out/b.rgx" -o "$out/b.graphml"
+"$rg" -q export graphml "$out/b.rgx" -o "$out/b.graphml" --local  # the IndoorGML has no geo origin
 "$rg" -q export lif "$out/b.rgx" -o "$out/b.lif.json"
 "$python" - "$out/b.lif.json" <<'PY' || fail "LIF: not one layout per level"
 import json, sys
