@@ -17,7 +17,8 @@ namespace {
 class Arguments {
  public:
   Arguments(const Json& edit, const std::string& op, std::initializer_list<const char*> keys) : edit_(edit), op_(op) {
-    for (const auto& [key, value] : edit.items()) {
+    for (const auto& item : edit.items()) {
+      const std::string& key = item.key();  // not a structured binding: clang 14 cannot capture those
       if (key == "op") continue;
       if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; }))
         throw EditError(op + ": unknown argument '" + key + "'");

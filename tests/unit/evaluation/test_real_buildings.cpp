@@ -34,7 +34,7 @@ TEST(RealBuildings, DegradedCsailDrivesLocalizeBeforeHalfTheDrive) {
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const drives::Drive drive = simulation::degrade(truth, simulation::paper_sized_error(), seed);
-    const auto trace = localization::localize_drive(topology, drive, {});
+    const auto trace = localization::localize_drive(topology, drive, localization::LocalizerOptions{});
     ASSERT_EQ(trace.rows.size(), drive.samples.size());
     const auto poses = evaluation::truth_poses(truth);
     const auto result = evaluation::evaluate(topology, trace, poses);
@@ -56,7 +56,7 @@ TEST(RealBuildings, RawCsailOdometryLocalizesBeforeHalfTheDriveAndStaysRight) {
   const auto graph = io::read_graph(kGraphs + "csail.rgx");
   const model::Topology topology(graph);
   const drives::Drive drive = drives::read_drive(raw);
-  const auto trace = localization::localize_drive(topology, drive, {});
+  const auto trace = localization::localize_drive(topology, drive, localization::LocalizerOptions{});
   const auto truth = evaluation::pair_by_scans(raw, corrected).truth_drive();
   const auto result = evaluation::evaluate(topology, trace, truth);
   EXPECT_GT(result.rows.size(), 1000u);
@@ -85,7 +85,7 @@ TEST(RealBuildings, TwoBuildingsMeetTheCriterionWithSeveralDegreesPerTurn) {
     for (std::uint64_t seed = 1; seed <= 2; ++seed) {
       SCOPED_TRACE(building + " seed " + std::to_string(seed));
       const drives::Drive drive = simulation::degrade(truth, error, seed);
-      const auto trace = localization::localize_drive(topology, drive, {});
+      const auto trace = localization::localize_drive(topology, drive, localization::LocalizerOptions{});
       const auto result = evaluation::evaluate(topology, trace, poses);
       ASSERT_TRUE(result.converged);
       EXPECT_LT(result.distance_to_converge_m, 0.5 * trace.driven_m);
