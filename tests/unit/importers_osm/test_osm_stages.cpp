@@ -16,7 +16,9 @@ namespace {
 TEST(Stages, CleanupPipelineOnTheOsmCampus) {
   const std::filesystem::path osm = std::filesystem::path(ROUTEGRAPH_SHARED_DATA) / "osm/pickle-research-campus.osm";
   if (!std::filesystem::exists(osm)) GTEST_SKIP() << "shared data not found: " << osm;
-  const OsmLines read = read_osm_lines(osm);
+  OsmOptions pedestrian;  // the network this was measured on; "walk" adds roads with bridges
+  pedestrian.filter = OsmTagFilter::pedestrian();
+  const OsmLines read = read_osm_lines(osm, pedestrian);
   const BuildOptions options;
   const model::Graph full = build_graph(read.lines, options);
   BuildOptions raw = options;
