@@ -14,7 +14,13 @@ CXX=${ROUTEGRAPH_ASAN_CXX:-clang++-14} cmake -S . -B "$build" -G Ninja -DCMAKE_B
   -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DROUTEGRAPH_SANITIZE=address,undefined \
   -DROUTEGRAPH_BUILD_BENCH=OFF -DROUTEGRAPH_BUILD_EXAMPLES=OFF >/dev/null
 cmake --build "$build" -j "$(nproc)" --target "${tests[@]}"
-labels=$(IFS='|'; echo "^(${tests[*]})\$")
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -L "$labels"
+# Each test executable as it is (from its CTest working directory): gtest_discover_tests does not
+# carry the executable's name as a second label, so `ctest -L` cannot select them.
+status=0
+for t in "${tests[@]}"; do
+  echo "sanitized: $t"
+  (cd "$build/tests/unit" && "./$t" --gtest_brief=1) || { echo "sanitized: $t FAILED"; status=1; }
+done
+exit $status
