@@ -16,7 +16,7 @@
 #include <string>
 
 #include "routegraph/error.hpp"
-#include "routegraph/importers/osm.hpp"
+#include "routegraph/importers/osm/osm.hpp"
 
 namespace {
 

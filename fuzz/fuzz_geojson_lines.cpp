@@ -1,6 +1,6 @@
 // GeoJSON lines (importers::parse_geojson_lines).
 #include "fuzz_input.hpp"
-#include "routegraph/importers/geojson_lines.hpp"
+#include "routegraph/importers/geojson/geojson_lines.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return routegraph::fuzz::run(

@@ -1,6 +1,6 @@
 // IndoorGML navigation networks (importers::parse_indoorgml_network).
 #include "fuzz_input.hpp"
-#include "routegraph/importers/indoorgml.hpp"
+#include "routegraph/importers/indoorgml/indoorgml.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return routegraph::fuzz::run(

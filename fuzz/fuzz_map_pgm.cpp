@@ -1,6 +1,6 @@
 // PGM images (importers::read_occupancy_map): the input is the image of a fixed YAML.
 #include "fuzz_input.hpp"
-#include "routegraph/importers/occupancy.hpp"
+#include "routegraph/importers/occupancy/occupancy.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string pgm = routegraph::fuzz::as_file(routegraph::fuzz::text_of(data, size), "image.pgm");

@@ -1,6 +1,6 @@
 // SVG centre lines (importers::parse_svg_shapes + svg_lines_from_shapes, as read_svg_lines).
 #include "fuzz_input.hpp"
-#include "routegraph/importers/svg_lines.hpp"
+#include "routegraph/importers/svg/svg_lines.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return routegraph::fuzz::run([&] {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "fuzz_input.hpp"
-#include "routegraph/importers/polylines.hpp"
+#include "routegraph/importers/polylines/polylines.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::vector<routegraph::importers::SourceLine> lines;

@@ -1,7 +1,7 @@
 // SVG wall plans (importers::parse_svg_shapes + rasterize_wall_plan, as read_wall_plan), at a
 // coarse raster so that one input stays fast.
 #include "fuzz_input.hpp"
-#include "routegraph/importers/walls.hpp"
+#include "routegraph/importers/walls/walls.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return routegraph::fuzz::run([&] {

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "routegraph/importers/occupancy.hpp"  // read_occupancy_map: the importer's map reader
+#include "routegraph/importers/occupancy/occupancy.hpp"  // read_occupancy_map: the importer's map reader
 #include "routegraph/io/formats.hpp"
 #include "routegraph/model/topology.hpp"
 #include "routegraph/validation/localizability.hpp"

@@ -1,5 +1,5 @@
 // GeoJSON LineString / MultiLineString features -> SourceLines (geojson_lines.hpp).
-#include "routegraph/importers/geojson_lines.hpp"
+#include "routegraph/importers/geojson/geojson_lines.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 
 #include "routegraph/error.hpp"
 #include "routegraph/io/formats.hpp"
-#include "routegraph/importers/wgs84_lines.hpp"
+#include "routegraph/importers/polylines/wgs84_lines.hpp"
 
 namespace routegraph::importers {
 namespace {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "routegraph/geo/local_frame.hpp"
-#include "routegraph/importers/indoorgml.hpp"
+#include "routegraph/importers/indoorgml/indoorgml.hpp"
 
 namespace routegraph::importers::detail {
 

@@ -11,7 +11,7 @@
 #include "common.hpp"
 #include "routegraph/error.hpp"
 #include "routegraph/geometry/intersect.hpp"
-#include "routegraph/importers/indoorgml.hpp"
+#include "routegraph/importers/indoorgml/indoorgml.hpp"
 #include "routegraph/model/disjoint_sets.hpp"
 #include "routegraph/model/planar.hpp"
 

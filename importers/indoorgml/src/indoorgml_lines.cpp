@@ -4,7 +4,7 @@
 
 #include "common.hpp"
 #include "routegraph/error.hpp"
-#include "routegraph/importers/indoorgml.hpp"
+#include "routegraph/importers/indoorgml/indoorgml.hpp"
 
 namespace routegraph::importers {
 

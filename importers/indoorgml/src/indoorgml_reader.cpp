@@ -14,7 +14,7 @@
 #include "routegraph/io/xml_error.hpp"
 #include "routegraph/error.hpp"
 #include "routegraph/io/formats.hpp"
-#include "routegraph/importers/indoorgml.hpp"
+#include "routegraph/importers/indoorgml/indoorgml.hpp"
 
 namespace routegraph::importers {
 namespace {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "routegraph/geometry/skeleton.hpp"
-#include "routegraph/importers/occupancy.hpp"
+#include "routegraph/importers/occupancy/occupancy.hpp"
 
 namespace routegraph::importers::occupancy_detail {
 

@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "routegraph/error.hpp"
-#include "routegraph/importers/occupancy.hpp"
+#include "routegraph/importers/occupancy/occupancy.hpp"
 #include "routegraph/text.hpp"
 
 namespace routegraph::importers {

@@ -1,5 +1,5 @@
 // OpenStreetMap XML reader (osm.hpp; rules in importers/osm/README.md).
-#include "routegraph/importers/osm.hpp"
+#include "routegraph/importers/osm/osm.hpp"
 
 #include <tinyxml2.h>
 #include <zlib.h>
@@ -15,7 +15,7 @@
 
 #include "routegraph/error.hpp"
 #include "routegraph/geo/local_frame.hpp"
-#include "routegraph/importers/wgs84_lines.hpp"
+#include "routegraph/importers/polylines/wgs84_lines.hpp"
 #include "routegraph/io/xml_error.hpp"
 #include "xml_stream.hpp"
 

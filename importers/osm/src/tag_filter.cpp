@@ -2,7 +2,7 @@
 #include <algorithm>
 
 #include "routegraph/error.hpp"
-#include "routegraph/importers/osm.hpp"
+#include "routegraph/importers/osm/osm.hpp"
 #include "routegraph/text.hpp"
 
 namespace routegraph::importers {

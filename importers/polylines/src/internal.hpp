@@ -10,7 +10,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "routegraph/importers/polylines.hpp"
+#include "routegraph/importers/polylines/polylines.hpp"
 #include "routegraph/model/planar.hpp"
 
 namespace routegraph::importers::detail {

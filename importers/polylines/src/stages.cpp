@@ -1,6 +1,6 @@
 // The stage functions of stages.hpp: model::Graph -> the builder's WorkGraph -> one clean-up
 // pass of cleanup.cpp -> model::Graph. The passes are build_graph's own (no second copy).
-#include "routegraph/importers/stages.hpp"
+#include "routegraph/importers/polylines/stages.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Tag values and the local frame for WGS84 line readers (wgs84_lines.hpp).
-#include "routegraph/importers/wgs84_lines.hpp"
+#include "routegraph/importers/polylines/wgs84_lines.hpp"
 
 #include <algorithm>
 #include <charconv>

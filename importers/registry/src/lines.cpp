@@ -4,8 +4,8 @@
 // authored (importers/indoorgml indoorgml_graph), without the builder.
 #include "internal.hpp"
 #include "routegraph/error.hpp"
-#include "routegraph/importers/geojson_lines.hpp"
-#include "routegraph/importers/indoorgml.hpp"
+#include "routegraph/importers/geojson/geojson_lines.hpp"
+#include "routegraph/importers/indoorgml/indoorgml.hpp"
 #include "routegraph/importers/registry/option_text.hpp"
 #include "routegraph/importers/registry/report_json.hpp"
 

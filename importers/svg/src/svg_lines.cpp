@@ -1,6 +1,6 @@
 // Centre lines from SVG shapes: the scale (given, from data-length-m or from control points),
 // the y flip, optional geo-referencing and the per-shape attributes.
-#include "routegraph/importers/svg_lines.hpp"
+#include "routegraph/importers/svg/svg_lines.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Placing a drawing in local metres: scale from an option, data-length-m or control points.
-#include "routegraph/importers/svg_placement.hpp"
+#include "routegraph/importers/svg/svg_placement.hpp"
 
 #include <charconv>
 #include <cmath>

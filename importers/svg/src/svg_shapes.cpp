@@ -1,5 +1,5 @@
 // The SVG element walk: groups, nested viewports and transforms down to the shape elements.
-#include "routegraph/importers/svg_shapes.hpp"
+#include "routegraph/importers/svg/svg_shapes.hpp"
 
 #include <tinyxml2.h>
 

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "routegraph/drives/drive.hpp"
-#include "routegraph/importers/trajectory.hpp"
+#include "routegraph/importers/trajectory/trajectory.hpp"
 #include "routegraph/model/planar.hpp"
 
 namespace routegraph::importers::detail {

@@ -1,7 +1,7 @@
 // import_trajectory: legs (legs.cpp) -> planar graph (planar_builder.cpp, cleanup.cpp) ->
 // route graph -> keep_largest_component (importers/polylines stages.hpp) -> bend geometry,
 // widths and provenance (here).
-#include "routegraph/importers/trajectory.hpp"
+#include "routegraph/importers/trajectory/trajectory.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,7 @@
 #include "legs.hpp"
 #include "planar_builder.hpp"
 #include "routegraph/error.hpp"
-#include "routegraph/importers/stages.hpp"
+#include "routegraph/importers/polylines/stages.hpp"
 
 namespace routegraph::importers {
 namespace {

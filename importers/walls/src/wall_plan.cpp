@@ -1,6 +1,6 @@
 // Wall plans: shape roles, the boundary, stroke thickness and fill, and the rasterisation into
 // an occupancy grid that import_occupancy then turns into a route graph.
-#include "routegraph/importers/walls.hpp"
+#include "routegraph/importers/walls/walls.hpp"
 
 #include <algorithm>
 #include <cmath>

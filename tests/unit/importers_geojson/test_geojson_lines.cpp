@@ -6,8 +6,8 @@
 #include <string>
 
 #include "routegraph/error.hpp"
-#include "routegraph/importers/geojson_lines.hpp"
-#include "routegraph/importers/polylines.hpp"
+#include "routegraph/importers/geojson/geojson_lines.hpp"
+#include "routegraph/importers/polylines/polylines.hpp"
 #include "routegraph/validation/validate.hpp"
 
 namespace routegraph::importers {

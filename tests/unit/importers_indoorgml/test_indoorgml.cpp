@@ -10,7 +10,7 @@
 #include <string>
 
 #include "routegraph/error.hpp"
-#include "routegraph/importers/indoorgml.hpp"
+#include "routegraph/importers/indoorgml/indoorgml.hpp"
 #include "routegraph/model/graph.hpp"
 #include "routegraph/validation/validate.hpp"
 

@@ -8,7 +8,7 @@
 
 #include "map_writer.hpp"
 #include "routegraph/error.hpp"
-#include "routegraph/importers/occupancy.hpp"
+#include "routegraph/importers/occupancy/occupancy.hpp"
 #include "routegraph/validation/validate.hpp"
 
 namespace routegraph::importers {

@@ -4,7 +4,7 @@
 
 #include "map_writer.hpp"
 #include "routegraph/error.hpp"
-#include "routegraph/importers/occupancy.hpp"
+#include "routegraph/importers/occupancy/occupancy.hpp"
 
 namespace routegraph::importers {
 namespace {

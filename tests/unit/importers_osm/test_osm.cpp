@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "routegraph/error.hpp"
-#include "routegraph/importers/osm.hpp"
-#include "routegraph/importers/wgs84_lines.hpp"
+#include "routegraph/importers/osm/osm.hpp"
+#include "routegraph/importers/polylines/wgs84_lines.hpp"
 
 namespace routegraph::importers {
 namespace {

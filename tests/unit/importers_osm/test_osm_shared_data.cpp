@@ -6,8 +6,8 @@
 #include <set>
 #include <string>
 
-#include "routegraph/importers/osm.hpp"
-#include "routegraph/importers/polylines.hpp"
+#include "routegraph/importers/osm/osm.hpp"
+#include "routegraph/importers/polylines/polylines.hpp"
 #include "routegraph/model/graph.hpp"
 #include "routegraph/validation/issue.hpp"
 #include "routegraph/validation/validate.hpp"

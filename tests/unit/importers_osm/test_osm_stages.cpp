@@ -3,8 +3,8 @@
 
 #include <filesystem>
 
-#include "routegraph/importers/osm.hpp"
-#include "routegraph/importers/stages.hpp"
+#include "routegraph/importers/osm/osm.hpp"
+#include "routegraph/importers/polylines/stages.hpp"
 #include "routegraph/validation/validate.hpp"
 
 namespace routegraph::importers {

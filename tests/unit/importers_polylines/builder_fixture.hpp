@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "routegraph/importers/polylines.hpp"
+#include "routegraph/importers/polylines/polylines.hpp"
 #include "routegraph/validation/validate.hpp"
 
 namespace routegraph::importers::test {

@@ -6,7 +6,7 @@
 
 #include "builder_fixture.hpp"
 #include "routegraph/error.hpp"
-#include "routegraph/importers/stages.hpp"
+#include "routegraph/importers/polylines/stages.hpp"
 
 namespace routegraph::importers {
 namespace {

@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "routegraph/error.hpp"
-#include "routegraph/importers/osm.hpp"
-#include "routegraph/importers/polylines.hpp"
+#include "routegraph/importers/osm/osm.hpp"
+#include "routegraph/importers/polylines/polylines.hpp"
 #include "routegraph/importers/registry/registry.hpp"
 #include "routegraph/importers/registry/report_json.hpp"
 

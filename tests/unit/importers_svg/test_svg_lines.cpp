@@ -8,8 +8,8 @@
 
 #include "routegraph/error.hpp"
 #include "routegraph/geo/local_frame.hpp"
-#include "routegraph/importers/polylines.hpp"
-#include "routegraph/importers/svg_lines.hpp"
+#include "routegraph/importers/polylines/polylines.hpp"
+#include "routegraph/importers/svg/svg_lines.hpp"
 #include "routegraph/validation/validate.hpp"
 #include "svg_fixture.hpp"
 

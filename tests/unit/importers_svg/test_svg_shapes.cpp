@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "routegraph/error.hpp"
-#include "routegraph/importers/svg_shapes.hpp"
+#include "routegraph/importers/svg/svg_shapes.hpp"
 #include "svg_fixture.hpp"
 
 namespace routegraph {

@@ -12,7 +12,7 @@
 
 #include "routegraph/drives/reader.hpp"
 #include "routegraph/error.hpp"
-#include "routegraph/importers/trajectory.hpp"
+#include "routegraph/importers/trajectory/trajectory.hpp"
 #include "routegraph/corners/generalizer.hpp"
 #include "routegraph/model/topology.hpp"
 #include "routegraph/validation/validate.hpp"

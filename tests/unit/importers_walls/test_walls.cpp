@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "routegraph/error.hpp"
-#include "routegraph/importers/walls.hpp"
+#include "routegraph/importers/walls/walls.hpp"
 #include "routegraph/validation/validate.hpp"
 
 namespace routegraph::importers {

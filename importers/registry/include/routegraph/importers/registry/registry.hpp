@@ -23,13 +23,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "routegraph/importers/occupancy.hpp"
-#include "routegraph/importers/osm.hpp"
-#include "routegraph/importers/polylines.hpp"
-#include "routegraph/importers/stages.hpp"
-#include "routegraph/importers/svg_lines.hpp"
-#include "routegraph/importers/trajectory.hpp"
-#include "routegraph/importers/walls.hpp"
+#include "routegraph/importers/occupancy/occupancy.hpp"
+#include "routegraph/importers/osm/osm.hpp"
+#include "routegraph/importers/polylines/polylines.hpp"
+#include "routegraph/importers/polylines/stages.hpp"
+#include "routegraph/importers/svg/svg_lines.hpp"
+#include "routegraph/importers/trajectory/trajectory.hpp"
+#include "routegraph/importers/walls/walls.hpp"
 #include "routegraph/io/formats.hpp"
 #include "routegraph/model/graph.hpp"
 #include "routegraph/error.hpp"

@@ -1,8 +1,8 @@
 #pragma once
 // Import reports as JSON data: one to_json per report type, keys in report order (the keys are
 // the public contract of `routegraph import --report-json`, docs/man/routegraph-import.md).
-#include "routegraph/importers/geojson_lines.hpp"
-#include "routegraph/importers/indoorgml.hpp"
+#include "routegraph/importers/geojson/geojson_lines.hpp"
+#include "routegraph/importers/indoorgml/indoorgml.hpp"
 #include "routegraph/importers/registry/registry.hpp"
 
 namespace routegraph::importers {

@@ -25,8 +25,8 @@
 #include <string>
 #include <vector>
 
-#include "routegraph/importers/occupancy.hpp"
-#include "routegraph/importers/svg_placement.hpp"
+#include "routegraph/importers/occupancy/occupancy.hpp"
+#include "routegraph/importers/svg/svg_placement.hpp"
 
 namespace routegraph::importers {
 

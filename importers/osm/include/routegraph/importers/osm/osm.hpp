@@ -16,7 +16,7 @@
 #include <utility>
 #include <vector>
 
-#include "routegraph/importers/polylines.hpp"
+#include "routegraph/importers/polylines/polylines.hpp"
 #include "routegraph/model/graph.hpp"
 
 namespace routegraph::importers {

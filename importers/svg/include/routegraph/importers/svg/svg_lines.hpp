@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "routegraph/importers/polylines.hpp"
-#include "routegraph/importers/svg_placement.hpp"
-#include "routegraph/importers/svg_shapes.hpp"
+#include "routegraph/importers/polylines/polylines.hpp"
+#include "routegraph/importers/svg/svg_placement.hpp"
+#include "routegraph/importers/svg/svg_shapes.hpp"
 #include "routegraph/model/graph.hpp"
 
 namespace routegraph::importers {

@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-#include "routegraph/importers/polylines.hpp"
+#include "routegraph/importers/polylines/polylines.hpp"
 #include "routegraph/model/graph.hpp"
 
 namespace routegraph::importers {

@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-#include "routegraph/importers/svg_shapes.hpp"
+#include "routegraph/importers/svg/svg_shapes.hpp"
 #include "routegraph/model/graph.hpp"
 
 namespace routegraph::importers {

@@ -45,7 +45,7 @@
 
 #include <Eigen/Core>
 
-#include "routegraph/importers/polylines.hpp"
+#include "routegraph/importers/polylines/polylines.hpp"
 #include "routegraph/model/graph.hpp"
 
 namespace routegraph::importers {
