@@ -56,6 +56,7 @@ void RouteGeneralizer::start(const drives::Sample& sample) {
   open_.heading_rad = model::wrap_angle(sample.theta);  // until the robot has moved
   open_in_heading_ = 0.0;
   window_.assign(1, Point{sample.x, sample.y, sample.t, 0.0});
+  fit_bound_ = 0.0;
   last_x_ = sample.x;
   last_y_ = sample.y;
 }
@@ -72,12 +73,13 @@ std::size_t RouteGeneralizer::add(const drives::Sample& sample) {
   last_x_ = sample.x;
   last_y_ = sample.y;
   const Point& previous = window_.back();
+  const double step = std::hypot(sample.x - previous.x, sample.y - previous.y);
   // The tolerance keeps samples spaced exactly min_step_m apart (up to rounding).
-  if (std::hypot(sample.x - previous.x, sample.y - previous.y) < options_.min_step_m * (1.0 - 1e-9))
-    return 0;
+  if (step < options_.min_step_m * (1.0 - 1e-9)) return 0;
   // One width reading per processed point, so that standing still does not flood the window.
   if (sample.left && sample.right) widths_.add(*sample.left + *sample.right);
   window_.push_back(Point{sample.x, sample.y, sample.t, odometer_});
+  fit_bound_ += step;
   return split_until_fits();
 }
 
@@ -110,15 +112,21 @@ std::size_t RouteGeneralizer::split_until_fits() {
   std::size_t confirmed = 0;
   const double w = half_width();
   for (;;) {
+    // Provably within the area (the margin covers rounding): the scan would find the same.
+    if (fit_bound_ <= w - 1e-9) return confirmed;
     const Point& a = window_.front();
     const Point& q = window_.back();
     double farthest = 0.0;
     for (std::size_t i = 1; i + 1 < window_.size(); ++i)
       farthest = std::max(farthest, distance_to_piece(window_[i].x, window_[i].y, a.x, a.y, q.x, q.y));
-    if (farthest <= w) return confirmed;  // every point fits the acceptance area
+    if (farthest <= w) {  // every point fits the acceptance area
+      fit_bound_ = farthest;
+      return confirmed;
+    }
     const std::size_t split = best_split(farthest);
     if (make_corner(window_[split], q)) ++confirmed;
     window_.erase(window_.begin(), window_.begin() + static_cast<std::ptrdiff_t>(split));
+    fit_bound_ = std::numeric_limits<double>::infinity();  // a new anchor: scan again
   }
 }
 

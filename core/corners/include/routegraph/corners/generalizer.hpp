@@ -118,6 +118,11 @@ class RouteGeneralizer {
   Corner open_;                 // the current corner (its length fields are filled on demand)
   double open_in_heading_ = 0;  // radians, heading of the segment that ends at open_
   std::vector<Point> window_;   // processed points since the anchor; window_.front() = anchor
+  // Metres: at least the largest distance of a window point to the chord anchor -> last point.
+  // The distance to a segment moves by at most as much as its end point does, so after a scan
+  // that found f it is f plus the steps since; while it stays within the acceptance half-width
+  // no point can have left the area and the scan is skipped (add() is then constant time).
+  double fit_bound_ = 0.0;
   bool started_ = false;
   double odometer_ = 0.0;
   double last_x_ = 0.0, last_y_ = 0.0;  // last sample, also between processed points
