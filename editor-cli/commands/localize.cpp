@@ -153,7 +153,7 @@ localization::Trace run_engine(const std::string& engine, double confident, cons
   if (engine == "shape") {
     localization::ShapeOptions shape;
     shape.confident = confident;
-    return localization::localize_drive(topology, drive, shape, every, progress);
+    return localization::localize_drive_by_shape(topology, drive, shape, every, progress);
   }
   localization::LocalizerOptions localizer;
   localizer.confident = confident;

@@ -22,16 +22,8 @@ void RouteLocalizer::restart_at(const model::Vec2& position, double radius_m) {
   const auto corridors = topology_.corridors();
   std::vector<double> offset_of(corridors.size(), -1.0);
   for (model::DirectedIndex d = 0; d < corridors.size(); ++d) {
-    const auto& line = corridors[d].polyline;
-    double best = std::numeric_limits<double>::infinity(), at = 0.0, run = 0.0;
-    for (std::size_t k = 0; k + 1 < line.size(); ++k) {
-      const double t = model::project_param(position, line[k], line[k + 1]);
-      const double length = (line[k + 1] - line[k]).norm();
-      const double distance = (line[k] + t * (line[k + 1] - line[k]) - position).norm();
-      if (distance < best) best = distance, at = run + t * length;
-      run += length;
-    }
-    if (best <= radius_m) offset_of[d] = at;
+    const model::PolylinePoint nearest = model::nearest_on_polyline(position, corridors[d].polyline);
+    if (nearest.distance <= radius_m) offset_of[d] = nearest.offset;
   }
   // One hypothesis per such corridor (entered by its first ordinary junction, else a turn).
   std::vector<char> taken(corridors.size(), 0);
@@ -52,6 +44,7 @@ void RouteLocalizer::restart_at(const model::Vec2& position, double radius_m) {
   normalise(belief);
   last_ = belief;
   previous_ = belief;
+  ++belief_version_;
 }
 
 std::vector<LevelMark> read_level_marks(const std::filesystem::path& path) {

@@ -9,13 +9,12 @@
 
 #include "routegraph/error.hpp"
 #include "routegraph/model/planar.hpp"
+#include "routegraph/model/polyline.hpp"
 
 namespace routegraph::localization {
 namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kSameDirection = kPi / 3.0;  // 60 deg: one place for the confidence
-
-double heading_of(const model::Vec2& a, const model::Vec2& b) { return std::atan2(b.y() - a.y(), b.x() - a.x()); }
 }  // namespace
 
 ShapeLocalizer::ShapeLocalizer(const model::Topology& topology, const ShapeOptions& options,
@@ -28,17 +27,12 @@ ShapeLocalizer::ShapeLocalizer(const model::Topology& topology, const ShapeOptio
   if (!(options_.heading_floor > 0.0 && options_.heading_floor < 1.0))
     throw ContractError("shape localizer: heading_floor must be in (0, 1)");
   const auto corridors = topology_.corridors();
-  cumulative_.resize(corridors.size());
-  total_.resize(corridors.size());
+  arcs_.resize(corridors.size());
   spawn_cdf_.resize(corridors.size());
   double sum = 0.0;
   for (std::size_t c = 0; c < corridors.size(); ++c) {
-    const auto& line = corridors[c].polyline;
-    auto& cum = cumulative_[c];
-    cum.assign(line.size(), 0.0);
-    for (std::size_t i = 1; i < line.size(); ++i) cum[i] = cum[i - 1] + (line[i] - line[i - 1]).norm();
-    total_[c] = cum.empty() ? 0.0 : cum.back();
-    sum += total_[c];
+    arcs_[c] = model::arc_lengths(corridors[c].polyline);
+    sum += polyline_length(static_cast<model::DirectedIndex>(c));
     spawn_cdf_[c] = sum;
   }
   if (!(sum > 0.0)) throw ContractError("shape localizer: the graph has no corridor of positive length");
@@ -58,26 +52,12 @@ void ShapeLocalizer::reset() {
   cache_valid_ = false;
 }
 
-std::size_t ShapeLocalizer::segment_of(model::DirectedIndex c, double offset) const {
-  const auto& cum = cumulative_[c];
-  if (cum.size() <= 2) return 1;
-  return static_cast<std::size_t>(std::upper_bound(cum.begin() + 1, cum.end() - 1, offset) - cum.begin());
-}
-
 double ShapeLocalizer::heading_at(model::DirectedIndex c, double offset) const {
-  const auto& line = topology_.corridor(c).polyline;
-  if (line.size() < 2) return 0.0;
-  const std::size_t i = segment_of(c, offset);  // segment i-1 .. i
-  return heading_of(line[i - 1], line[i]);
+  return model::heading_along(topology_.corridor(c).polyline, arcs_[c], offset);
 }
 
 model::Vec2 ShapeLocalizer::point_at(model::DirectedIndex c, double offset) const {
-  const auto& line = topology_.corridor(c).polyline;
-  if (line.size() < 2) return line.empty() ? model::Vec2(0.0, 0.0) : line.front();
-  const std::size_t i = segment_of(c, offset);
-  const double length = cumulative_[c][i] - cumulative_[c][i - 1];
-  const double t = length > 0.0 ? std::clamp((offset - cumulative_[c][i - 1]) / length, 0.0, 1.0) : 0.0;
-  return line[i - 1] + t * (line[i] - line[i - 1]);
+  return model::point_along(topology_.corridor(c).polyline, arcs_[c], offset);
 }
 
 void ShapeLocalizer::spawn(Particle& p, double odometry_heading) {
@@ -87,7 +67,7 @@ void ShapeLocalizer::spawn(Particle& p, double odometry_heading) {
   const auto c = static_cast<model::DirectedIndex>(std::min<std::size_t>(it - spawn_cdf_.begin(), spawn_cdf_.size() - 1));
   const double start = c == 0 ? 0.0 : spawn_cdf_[c - 1];
   p.corridor = c;
-  p.offset = static_cast<float>(std::clamp(at - start, 0.0, total_[c]));
+  p.offset = static_cast<float>(std::clamp(at - start, 0.0, polyline_length(c)));
   std::normal_distribution<double> jitter(0.0, 5.0 * kPi / 180.0);
   p.phi = static_cast<float>(heading_at(c, p.offset) - odometry_heading + jitter(rng_));
   p.fit = static_cast<float>(options_.fit_good);
@@ -101,12 +81,12 @@ void ShapeLocalizer::move(Particle& p, double ds, double odometry_heading) {
   if (uniform(rng_) < options_.turn_round_per_m * ds) {
     const auto reverse = topology_.corridor(c).reverse;
     if (reverse != model::kNone) {
-      offset = total_[c] - offset;
+      offset = polyline_length(c) - offset;
       c = reverse;
     }
   }
-  for (int hops = 0; offset > total_[c] && hops < 16; ++hops) {
-    offset -= total_[c];
+  for (int hops = 0; offset > polyline_length(c) && hops < 16; ++hops) {
+    offset -= polyline_length(c);
     const model::DirectedCorridor& here = topology_.corridor(c);
     const auto out = topology_.corridors_out_of(here.to);
     // Choose the next corridor: half of the particles by how well its first direction fits the
@@ -115,7 +95,7 @@ void ShapeLocalizer::move(Particle& p, double ds, double odometry_heading) {
     for (auto next : out) options_count += next != here.reverse ? 1 : 0;
     if (options_count == 0) {  // dead end: the robot can only turn round
       if (here.reverse == model::kNone) {
-        offset = total_[c];
+        offset = polyline_length(c);
         break;
       }
       c = here.reverse;
@@ -148,7 +128,7 @@ void ShapeLocalizer::move(Particle& p, double ds, double odometry_heading) {
     c = chosen;
   }
   p.corridor = c;
-  p.offset = static_cast<float>(std::clamp(offset, 0.0, total_[c]));
+  p.offset = static_cast<float>(std::clamp(offset, 0.0, polyline_length(c)));
   p.phi += static_cast<float>(options_.drift_deg * kPi / 180.0 * std::sqrt(ds) * unit(rng_));
 }
 
@@ -233,13 +213,6 @@ void ShapeLocalizer::add(const drives::Sample& sample) {
   }
 }
 
-double ShapeLocalizer::belief_near(const model::Vec2& at, double radius) const {
-  double share = 0.0;
-  for (std::size_t i = 0; i < particles_.size(); ++i)
-    if ((point_at(particles_[i].corridor, particles_[i].offset) - at).norm() <= radius) share += weights_[i];
-  return share;
-}
-
 std::optional<Estimate> ShapeLocalizer::estimate() const {
   if (updates_ == 0) return std::nullopt;
   if (!cache_valid_) {
@@ -255,10 +228,14 @@ std::vector<Estimate> ShapeLocalizer::alternatives(std::size_t k) const {
   if (updates_ == 0 || k == 0) return places;
   const double cell = options_.same_place_m;
   const std::size_t n = particles_.size();
-  std::vector<model::Vec2> positions(n);
-  std::vector<double> directions(n);
-  std::vector<std::uint64_t> keys(n);
-  std::vector<char> taken(n, 0);
+  std::vector<model::Vec2>& positions = positions_;
+  std::vector<double>& directions = directions_;
+  std::vector<std::uint64_t>& keys = keys_;
+  std::vector<char>& taken = taken_;
+  positions.resize(n);
+  directions.resize(n);
+  keys.resize(n);
+  taken.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const Particle& p = particles_[i];
     positions[i] = point_at(p.corridor, p.offset);
@@ -268,7 +245,8 @@ std::vector<Estimate> ShapeLocalizer::alternatives(std::size_t k) const {
     const auto sector = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor((directions[i] + kPi) / (kPi / 4.0))) & 7);
     keys[i] = (ix << 23) | (iy << 3) | sector;
   }
-  std::vector<std::uint32_t> order(n);
+  std::vector<std::uint32_t>& order = order_;
+  order.resize(n);
   std::iota(order.begin(), order.end(), 0u);
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
   while (places.size() < k) {

@@ -10,6 +10,7 @@
 
 #include "routegraph/error.hpp"
 #include "routegraph/model/planar.hpp"
+#include "routegraph/model/polyline.hpp"
 #include "routegraph/model/corridor_index.hpp"
 
 namespace routegraph::model {
@@ -228,14 +229,7 @@ std::optional<CorridorPoint> Topology::nearest_corridor(const Vec2& p) const {
 
 Vec2 Topology::point_at(DirectedIndex c, double offset) const {
   if (c >= corridors_.size()) throw ContractError("corridor index " + std::to_string(c) + " out of range");
-  const std::vector<Vec2>& line = corridors_[c].polyline;
-  if (offset <= 0.0 || line.size() < 2) return line.front();
-  for (std::size_t k = 1; k < line.size(); ++k) {
-    const double segment = (line[k] - line[k - 1]).norm();
-    if (offset <= segment && segment > 0.0) return line[k - 1] + (offset / segment) * (line[k] - line[k - 1]);
-    offset -= segment;
-  }
-  return line.back();
+  return point_along(corridors_[c].polyline, offset);
 }
 
 }  // namespace routegraph::model

@@ -96,8 +96,8 @@ class ShapeLocalizer {
   const RouteGeneralizer& generalizer() const { return generalizer_; }
   const ShapeOptions& options() const { return options_; }
   std::size_t particle_count() const { return particles_.size(); }
-  /// Share of the belief within `radius` metres of `at` (diagnostics).
-  double belief_near(const model::Vec2& at, double radius) const;
+  /// Share of the belief on "the graph does not explain the drive", in [unexplained_min, 1).
+  double unexplained() const { return unexplained_; }
 
  private:
   struct Particle {
@@ -109,16 +109,15 @@ class ShapeLocalizer {
   void spawn(Particle& p, double odometry_heading);
   void update(double ds, double odometry_heading, std::optional<double> free_width);
   void move(Particle& p, double ds, double odometry_heading);
-  double heading_at(model::DirectedIndex c, double offset) const;
+  double heading_at(model::DirectedIndex c, double offset) const;  // radians (model/polyline.hpp)
   model::Vec2 point_at(model::DirectedIndex c, double offset) const;
-  std::size_t segment_of(model::DirectedIndex c, double offset) const;
+  double polyline_length(model::DirectedIndex c) const { return arcs_[c].empty() ? 0.0 : arcs_[c].back(); }
   void resample();
 
   ShapeOptions options_;
   const model::Topology& topology_;
   RouteGeneralizer generalizer_;
-  std::vector<std::vector<double>> cumulative_;  // per directed corridor: arc length at each vertex
-  std::vector<double> total_;                   // per directed corridor: polyline length
+  std::vector<std::vector<double>> arcs_;       // per directed corridor: arc length at each vertex
   std::vector<double> spawn_cdf_;               // cumulative corridor length, for uniform spawns
   std::vector<Particle> particles_;
   std::vector<double> weights_;
@@ -127,9 +126,12 @@ class ShapeLocalizer {
   double pending_m_ = 0.0;
   std::size_t updates_ = 0;
   double unexplained_ = 0.0;  // share of the belief on "the graph does not explain the drive"
- public:
-  double unexplained() const { return unexplained_; }
- private:
+  // Per particle, kept between calls of alternatives() (no allocation per update).
+  mutable std::vector<model::Vec2> positions_;
+  mutable std::vector<double> directions_;
+  mutable std::vector<std::uint64_t> keys_;
+  mutable std::vector<std::uint32_t> order_;
+  mutable std::vector<char> taken_;
   mutable std::optional<Estimate> cached_;
   mutable bool cache_valid_ = false;
 };

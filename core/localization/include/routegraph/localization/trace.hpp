@@ -39,8 +39,8 @@ Trace localize_drive(const model::Topology& topology, const drives::Drive& drive
 
 /// The same with the path-shape engine (shape_localizer.hpp); `localized` is confidence >=
 /// options.confident. The generalizer runs beside it for the trace's corners.
-Trace localize_drive(const model::Topology& topology, const drives::Drive& drive, const ShapeOptions& options,
-                     std::size_t every = 1, const std::function<void(std::size_t)>& progress = {});
+Trace localize_drive_by_shape(const model::Topology& topology, const drives::Drive& drive, const ShapeOptions& options,
+                              std::size_t every = 1, const std::function<void(std::size_t)>& progress = {});
 
 /// Which engine `localize` and `check` run: RouteLoc's corner matching (the paper) or the
 /// path-shape particle filter. "routeloc" / "shape"; parse_engine: nullopt for other text.
