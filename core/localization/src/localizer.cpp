@@ -7,6 +7,7 @@
 
 #include "routegraph/error.hpp"
 #include "routegraph/model/planar.hpp"
+#include "internal.hpp"
 
 namespace routegraph::localization {
 namespace {
@@ -16,9 +17,6 @@ using model::kNone;
 
 using model::angle_difference_deg;
 using model::wrap_deg;
-
-// Places whose directions of travel differ by more than this are different estimates.
-constexpr double kSameDirectionDeg = 60.0;
 
 }  // namespace
 
@@ -53,6 +51,7 @@ RouteLocalizer::RouteLocalizer(const model::Topology& graph, const LocalizerOpti
       view_(std::make_unique<LocalizationView>(graph, options_.view)),
       topology_(view_->topology()),
       generalizer_(options_.generalizer) {
+  places_ = std::make_unique<Places>();
   const LocalizerOptions& options = options_;
   if (graph.junction_count() == 0) throw ContractError("the route graph has no junctions to localize against");
   const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
@@ -65,6 +64,18 @@ RouteLocalizer::RouteLocalizer(const model::Topology& graph, const LocalizerOpti
       !(options.unexplained_min >= 0.0 && options.unexplained_min <= options.unexplained_prior))
     throw ContractError("localizer options out of range (see localizer.hpp)");
   scratch_.assign(topology_.junctions().size(), kNone);
+  boxes_.reserve(topology_.corridors().size());
+  for (const model::DirectedCorridor& corridor : topology_.corridors()) {
+    Box box{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+            -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    for (const model::Vec2& point : corridor.polyline) {
+      box.min_x = std::min(box.min_x, point.x());
+      box.min_y = std::min(box.min_y, point.y());
+      box.max_x = std::max(box.max_x, point.x());
+      box.max_y = std::max(box.max_y, point.y());
+    }
+    boxes_.push_back(box);
+  }
   reset();
 }
 
@@ -78,11 +89,33 @@ void RouteLocalizer::reset() {
   committed_ = 0;
   last_ = uniform();
   previous_ = last_;
+  ++belief_version_;
+  target_corners_ = static_cast<std::size_t>(-1);
   tentative_corners_ = static_cast<std::size_t>(-1);
 }
 
 void RouteLocalizer::add(const drives::Sample& sample) {
   if (generalizer_.add(sample) > 0) commit_confirmed_corners();
+  follow_volatile_corner();
+}
+
+// The volatile last corner is applied as if it were final, with the angle it had when first
+// seen after the last confirmed corner, until its angle has moved by kTentativeStepDeg from that
+// (a tenth of the angle tolerance: the estimate does not change visibly, and a 90 degree turn
+// costs a few propagations instead of ninety). On beliefs of more than kTentativeHypotheses
+// hypotheses (a city-sized graph from a uniform start, where every propagation takes a good
+// part of a second and no place is near confident) the step grows in proportion, so that a
+// turn costs about as much as on a building. Followed per sample, computed when asked.
+void RouteLocalizer::follow_volatile_corner() {
+  constexpr double kTentativeStepDeg = 4.0;
+  constexpr double kTentativeHypotheses = 50'000.0;
+  const auto current = generalizer_.current();
+  if (committed_ < 2 || !current || current->first || generalizer_.corners().empty()) return;
+  const double step =
+      kTentativeStepDeg * std::max(1.0, static_cast<double>(last_.active.size()) / kTentativeHypotheses);
+  if (target_corners_ == committed_ && std::abs(current->angle_deg - target_angle_) < step) return;
+  target_corners_ = committed_;
+  target_angle_ = current->angle_deg;
 }
 
 void RouteLocalizer::commit_confirmed_corners() {
@@ -96,6 +129,7 @@ void RouteLocalizer::commit_confirmed_corners() {
     Belief next = step(last_, has_previous ? &previous_ : nullptr, corner, has_previous ? &previous_corner : nullptr);
     previous_ = std::move(last_);
     last_ = std::move(next);
+    ++belief_version_;
   }
   tentative_corners_ = static_cast<std::size_t>(-1);
 }
@@ -136,24 +170,6 @@ double RouteLocalizer::corner_delay() const {
 double RouteLocalizer::overshoot_fit(double offset, double length, double allowance) const {
   const double beyond = offset - length - allowance;
   return beyond <= 0.0 ? 1.0 : options_.overshoot(beyond);
-}
-
-template <typename Emit>
-void RouteLocalizer::walk(JunctionIndex j, double offset, double weight, bool known, double slack, int depth,
-                          const Emit& emit) const {
-  emit(j, offset, weight, known);
-  if (!known || depth <= 0) return;
-  const model::Junction& junction = topology_.junction(j);
-  const double length = topology_.corridor(junction.out).length;
-  if (offset <= length + slack) return;
-  // Driven past the corridor's end without a corner: straight on through the next junction
-  // (the paper's "missed junction"), carrying the offset across.
-  for (JunctionIndex k : topology_.junctions_out_of(junction.out)) {
-    const model::Junction& next = topology_.junction(k);
-    if (next.turn || std::abs(next.angle_deg) > options_.straight_tolerance_deg) continue;
-    const double w = weight * options_.missed_junction_factor * options_.angle(std::abs(next.angle_deg));
-    walk(k, offset - length, w, true, slack, depth - 1, emit);
-  }
 }
 
 void RouteLocalizer::propagate(const Belief& from, const Step& corner, double new_entry, Collector& out, double phantom,
@@ -255,112 +271,16 @@ void RouteLocalizer::normalise(Belief& belief) const {
 const RouteLocalizer::Belief& RouteLocalizer::tentative() const {
   const auto current = generalizer_.current();
   const auto& corners = generalizer_.corners();
-  if (!current || current->first || corners.empty()) return last_;
-  // The volatile last corner, as if it were final; cached while its angle moves by less than
-  // kTentativeStepDeg (a tenth of the angle tolerance: the estimate does not change visibly,
-  // and a 90 degree turn costs a few propagations instead of ninety).
-  constexpr double kTentativeStepDeg = 4.0;
-  const double angle = current->angle_deg;
-  if (tentative_corners_ == committed_ && std::abs(angle - tentative_angle_) < kTentativeStepDeg) return tentative_;
-  const Step corner{angle, corners.back().length_m};
+  if (!current || current->first || corners.empty() || target_corners_ != committed_) return last_;
+  if (tentative_corners_ == committed_ && tentative_angle_ == target_angle_) return tentative_;
+  const Step corner{target_angle_, corners.back().length_m};
   const bool has_previous = corners.size() >= 2;
   const Step previous_corner{corners.back().angle_deg, has_previous ? corners[corners.size() - 2].length_m : 0.0};
   tentative_ = step(last_, has_previous ? &previous_ : nullptr, corner, has_previous ? &previous_corner : nullptr);
+  ++belief_version_;
   tentative_corners_ = committed_;
-  tentative_angle_ = angle;
+  tentative_angle_ = target_angle_;
   return tentative_;
-}
-
-const std::vector<RouteLocalizer::Weighted>& RouteLocalizer::place_hypotheses() const {
-  const Belief& belief = tentative();
-  const auto current = generalizer_.current();
-  const double driven = current && !current->first ? current->length_m : 0.0;
-  const double delay = corner_delay();
-  std::vector<Weighted>& places = places_;  // reused: no allocation per sample once grown
-  places.clear();
-  const auto place = [&](JunctionIndex j, double offset, double weight, bool known) {
-    const model::Junction& junction = topology_.junction(j);
-    const double length = topology_.corridor(junction.out).length;
-    // Overshooting the end by less than the corner delay is not punished: the corner that
-    // will explain it may not be detected yet.
-    if (known) weight *= overshoot_fit(offset, length, delay);
-    Estimate e;
-    e.corridor = junction.out;
-    e.junction = j;
-    e.offset_known = known;
-    e.offset = std::clamp(known ? offset : driven, 0.0, length);
-    e.position = topology_.point_at(junction.out, e.offset);
-    places.push_back({e, weight});
-  };
-  for (const Hypothesis& h : belief.active)
-    walk(h.junction, h.entry + driven, h.weight, h.entry_known, delay, 64, place);
-  double total = belief.background * static_cast<double>(topology_.junctions().size() - belief.active.size()) +
-                 belief.unexplained;
-  for (const Weighted& w : places) total += w.weight;
-  for (Weighted& w : places) w.estimate.confidence = total > 0.0 ? w.weight / total : 0.0;
-  return places;
-}
-
-double RouteLocalizer::heading_at(const Estimate& e) const {
-  const model::Vec2 ahead = topology_.point_at(e.corridor, e.offset + 0.5);
-  const model::Vec2 behind = topology_.point_at(e.corridor, e.offset - 0.5);
-  const model::Vec2 d = ahead - behind;
-  return model::rad_to_deg(std::atan2(d.y(), d.x()));
-}
-
-std::vector<Estimate> RouteLocalizer::alternatives(std::size_t k) const {
-  std::vector<Estimate> result;
-  if (k == 0 || committed_ < 2) return result;
-  const std::vector<Weighted>& places = place_hypotheses();
-  // Unsorted: each place starts at the strongest hypothesis not yet taken (k passes over the
-  // hypotheses instead of sorting them all per sample).
-  std::vector<char>& taken = taken_;
-  taken.assign(places.size(), 0);
-  std::vector<double>& headings = headings_;
-  headings.assign(places.size(), std::numeric_limits<double>::quiet_NaN());  // once each
-  const auto heading_of = [&](std::size_t m) {
-    if (std::isnan(headings[m])) headings[m] = heading_at(places[m].estimate);
-    return headings[m];
-  };
-  while (result.size() < k) {
-    std::size_t i = places.size();
-    for (std::size_t m = 0; m < places.size(); ++m)
-      if (!taken[m] && (i == places.size() || places[m].weight > places[i].weight)) i = m;
-    if (i == places.size()) break;
-    Estimate best = places[i].estimate;
-    double confidence = 0.0;
-    model::Vec2 weighted_position(0.0, 0.0);
-    const double best_heading = heading_of(i);
-    for (std::size_t m = 0; m < places.size(); ++m) {
-      const Estimate& other = places[m].estimate;
-      if (taken[m] || best.offset_known != other.offset_known) continue;
-      if (best.offset_known) {
-        // One place: near in the plane and driven the same way, whichever corridor of a
-        // junction's area it is counted on.
-        if ((other.position - best.position).norm() > options_.same_place_m) continue;
-        if (angle_difference_deg(heading_of(m), best_heading) > kSameDirectionDeg) continue;
-      } else if (other.corridor != best.corridor) {
-        continue;
-      }
-      taken[m] = 1;
-      confidence += other.confidence;
-      weighted_position += other.confidence * other.position;
-    }
-    // The place's expected position; corridor and offset stay the strongest hypothesis's.
-    if (best.offset_known && confidence > 0.0) best.position = weighted_position / confidence;
-    best.confidence = std::min(1.0, confidence);
-    if (!view_->identity()) {  // back onto the graph the caller gave
-      const auto original = view_->to_original(best.corridor, best.offset, topology_.point_at(best.corridor, best.offset));
-      best.corridor = original.corridor;
-      best.offset = original.offset;
-      best.junction = kNone;
-      if (!best.offset_known) best.position = view_->original().point_at(best.corridor, best.offset);
-    }
-    result.push_back(best);
-  }
-  std::stable_sort(result.begin(), result.end(),
-                   [](const Estimate& a, const Estimate& b) { return a.confidence > b.confidence; });
-  return result;
 }
 
 double RouteLocalizer::belief(JunctionIndex j) const {
@@ -368,12 +288,6 @@ double RouteLocalizer::belief(JunctionIndex j) const {
   for (const Hypothesis& h : last_.active)
     if (h.junction == j) return h.weight;
   return last_.background;
-}
-
-std::optional<Estimate> RouteLocalizer::estimate() const {
-  auto best = alternatives(1);
-  if (best.empty()) return std::nullopt;
-  return best.front();
 }
 
 }  // namespace routegraph::localization

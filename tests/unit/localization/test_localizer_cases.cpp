@@ -298,3 +298,45 @@ TEST(RouteLocalizerCases, RejectsBadOptionsAndEmptyGraphs) {
   const model::Topology no_junctions(lonely);
   EXPECT_THROW(localization::RouteLocalizer{no_junctions}, ContractError);
 }
+
+// estimate() keeps the walked belief between samples and updates it (localizer.hpp): asked after
+// every sample, after every 7th, or through alternatives(3) (which scans every hypothesis), it
+// must give the same estimate at the same sample. Campus (long corridors, the whole belief past
+// corridor ends on straight runs) and the comb floor (straight runs past many junctions).
+TEST(RouteLocalizerCases, TheEstimateDoesNotDependOnHowOftenItIsAsked) {
+  const auto campus = reference_graph("campus.rgx");
+  const model::Graph comb = comb_floor();
+  for (const model::Graph* graph : {&campus, &comb}) {
+    const model::Topology topology(*graph);
+    const auto sim = simulation::simulate(topology, simulation::random_walk(topology, 900.0, 4), {}, {}, 4);
+    localization::RouteLocalizer every_sample(topology), every_seventh(topology), scanning(topology);
+    std::size_t compared = 0, confident = 0;
+    for (std::size_t i = 0; i < sim.drive.samples.size(); ++i) {
+      every_sample.add(sim.drive.samples[i]);
+      every_seventh.add(sim.drive.samples[i]);
+      scanning.add(sim.drive.samples[i]);
+      const auto a = every_sample.estimate();
+      if (i % 7 != 0) continue;
+      const auto b = every_seventh.estimate();
+      const auto all = scanning.alternatives(3);
+      ASSERT_EQ(a.has_value(), b.has_value()) << "sample " << i;
+      ASSERT_EQ(a.has_value(), !all.empty()) << "sample " << i;
+      if (!a) continue;
+      ASSERT_EQ(a->corridor, b->corridor) << graph->name << " sample " << i;
+      EXPECT_NEAR(a->offset, b->offset, 1e-9) << "sample " << i;
+      EXPECT_NEAR(a->position.x(), b->position.x(), 1e-9) << "sample " << i;
+      EXPECT_NEAR(a->position.y(), b->position.y(), 1e-9) << "sample " << i;
+      EXPECT_NEAR(a->confidence, b->confidence, 1e-12) << "sample " << i;
+      // alternatives() orders its places by confidence; the best estimate is one of them.
+      const bool listed = std::any_of(all.begin(), all.end(), [&](const localization::Estimate& other) {
+        return other.corridor == a->corridor && std::abs(other.offset - a->offset) < 1e-9 &&
+               (other.position - a->position).norm() < 1e-9 && std::abs(other.confidence - a->confidence) < 1e-12;
+      });
+      EXPECT_TRUE(listed) << graph->name << " sample " << i;
+      ++compared;
+      if (a->confidence >= 0.5) ++confident;
+    }
+    EXPECT_GT(compared, 1000u);
+    EXPECT_GT(confident, 100u) << "the drive should localize for the comparison to mean something";
+  }
+}

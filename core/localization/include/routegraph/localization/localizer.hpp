@@ -8,6 +8,7 @@
 // graph (directed corridor + offset) and in the graph's local metric frame.
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -118,14 +119,21 @@ class RouteLocalizer {
   /// The topology must outlive the localizer. Throws ContractError on invalid options or a
   /// topology without junctions.
   explicit RouteLocalizer(const model::Topology& topology, const LocalizerOptions& options = {});
+  ~RouteLocalizer();
+  RouteLocalizer(const RouteLocalizer&) = delete;
+  RouteLocalizer& operator=(const RouteLocalizer&) = delete;
 
   /// Feeds the next odometry sample (time order). Cost: the generalizer's (constant) plus, when
   /// a corner is confirmed, one propagation, linear in the number of junctions.
   void add(const drives::Sample& sample);
 
-  /// Best estimate now; nullopt before the first corner gives the belief any shape.
+  /// Best estimate now; nullopt before the first corner gives the belief any shape. Cost: after
+  /// a corner or when a hypothesis reaches its corridor's end, linear in the hypotheses; else
+  /// linear in the hypotheses already past their corridor's end plus those near the best one
+  /// (constant once the belief has converged).
   std::optional<Estimate> estimate() const;
   /// Up to k estimates at distinct places (see LocalizerOptions::same_place_m), best first.
+  /// Cost for k > 1: k passes over the hypotheses.
   std::vector<Estimate> alternatives(std::size_t k) const;
   /// Back to the uniform belief (global localization).
   void reset();
@@ -180,16 +188,30 @@ class RouteLocalizer {
   double undershoot_fit(double offset, double length) const;
   double overshoot_fit(double offset, double length, double allowance) const;
   double corner_delay() const;
-  double heading_at(const Estimate& e) const;  // degrees, direction of travel at the estimate
+  double heading_at(model::DirectedIndex corridor, double offset) const;  // degrees, direction of travel
   void normalise(Belief& belief) const;
   Belief uniform() const;  // the start: uniform over the junctions, unexplained_prior on "not explained"
   void commit_confirmed_corners();
   const Belief& tentative() const;
-  struct Weighted { Estimate estimate; double weight; };
-  const std::vector<Weighted>& place_hypotheses() const;  // in places_
-  mutable std::vector<Weighted> places_;
+  // The belief walked forward by the metres driven since its last corner: what estimate()
+  // reads, kept between samples and updated instead of rebuilt (localizer.cpp).
+  struct Place;
+  struct Places;
+  struct Box { double min_x, min_y, max_x, max_y; };
+  void update_places() const;
+  void rebuild_places(const Belief& belief, double driven, double delay) const;
+  void walk_hypothesis(std::uint32_t hypothesis) const;
+  void retire_hypothesis(std::uint32_t hypothesis) const;
+  double offset_of(const Place& place) const;
+  model::Vec2 position_of(const Place& place) const;
+  // The estimate made of `seed` and the items of `among` (all when null, skipping `taken`) that
+  // are the same place; marks them taken.
+  Estimate place_estimate(std::size_t seed, const std::vector<std::uint32_t>* among, std::vector<char>* taken) const;
+  double box_distance(model::DirectedIndex a, model::DirectedIndex b) const;
+  std::unique_ptr<Places> places_;
   mutable std::vector<char> taken_;
-  mutable std::vector<double> headings_;
+  std::vector<Box> boxes_;  // per directed corridor of view()
+  mutable std::uint64_t belief_version_ = 0;  // bumped whenever last_ or tentative_ changes
 
   LocalizerOptions options_;
   std::unique_ptr<LocalizationView> view_;  // before topology_, which refers to its topology
@@ -201,6 +223,11 @@ class RouteLocalizer {
   mutable Belief tentative_;
   mutable std::size_t tentative_corners_ = static_cast<std::size_t>(-1);
   mutable double tentative_angle_ = 0.0;
+  // The angle the volatile corner is applied with, followed in add() (not when asked), so that
+  // the estimate at a sample does not depend on when estimate() was called before.
+  std::size_t target_corners_ = static_cast<std::size_t>(-1);
+  double target_angle_ = 0.0;
+  void follow_volatile_corner();
 };
 
 }  // namespace routegraph::localization
