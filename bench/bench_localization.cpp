@@ -8,10 +8,13 @@
 
 #include <ctime>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
+#include <random>
 #include <string>
+#include <tuple>
 
 #include "grid.hpp"
 #include "routegraph/drives/reader.hpp"
@@ -95,6 +98,13 @@ const Scenario& grid_scenario(std::size_t junctions) {
   return *slot;
 }
 
+// CPU seconds of this thread: the machine is shared, wall time would count other people's work.
+double thread_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
 // Streaming localization of a whole drive per iteration; items/s = samples per second.
 // with_estimate: also query estimate() after every sample, as `routegraph localize` does.
 void localize_drive(benchmark::State& state, const Scenario& scenario, bool with_estimate) {
@@ -135,12 +145,6 @@ void BM_LocalizeSimulatedCampus(benchmark::State& state) {
 }
 BENCHMARK(BM_LocalizeSimulatedCampus)->ArgName("estimate")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
-// CPU seconds of this thread: the machine is shared, wall time would count other people's work.
-double thread_cpu_seconds() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
 
 // One iteration = one corner update: the add() whose sample makes the generalizer confirm a
 // corner and the localizer propagate its belief over the junctions. Only that call is timed
@@ -180,6 +184,87 @@ void BM_CornerUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_CornerUpdate)->Arg(100)->Arg(10'000)->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CornerUpdate)->Arg(1'000'000)->Iterations(6)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+// A k x k grid whose nodes are moved by up to jitter_m in x and y (0: the regular grid, where
+// every place looks like every other one and the belief cannot converge), and a simulated
+// random walk of `metres` on it (default odometry error).
+const Scenario& walk_scenario(std::size_t k, double jitter_m, double metres) {
+  static std::map<std::tuple<std::size_t, double, double>, std::unique_ptr<Scenario>> cache;
+  auto& slot = cache[{k, jitter_m, metres}];
+  if (!slot) {
+    slot = std::make_unique<Scenario>();
+    slot->graph = make_grid(k);
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> shift(-jitter_m, jitter_m);
+    if (jitter_m > 0.0)
+      for (model::Node& node : slot->graph.nodes) node.position += model::Vec2(shift(rng), shift(rng));
+    slot->topology = std::make_unique<model::Topology>(slot->graph);
+    const auto legs = simulation::random_walk(*slot->topology, metres, 5);
+    slot->drive = simulation::simulate(*slot->topology, legs, simulation::RobotOptions{}, simulation::OdometryError{}, 5).drive;
+  }
+  return *slot;
+}
+
+// The whole drive from a uniform start, estimate() after every sample as `routegraph localize`
+// does, timed per window of 10 s of driving (thread CPU time). Counters: the real-time factor of
+// the whole drive, of its slowest window ("faster than real time throughout" when above 1) and
+// of the windows after the estimate was first confident ("once converged"; 0 if never).
+// Arguments: grid side, jitter in decimetres, metres driven.
+void BM_LocalizeGridWalk(benchmark::State& state) {
+  const Scenario& scenario = walk_scenario(static_cast<std::size_t>(state.range(0)),
+                                           static_cast<double>(state.range(1)) / 10.0, static_cast<double>(state.range(2)));
+  const auto& samples = scenario.drive.samples;
+  constexpr std::size_t kWindow = 312;  // 10 s at 31.25 Hz
+  double total = 0.0, worst = std::numeric_limits<double>::infinity(), converged_cpu = 0.0;
+  std::size_t converged_samples = 0, confident = 0, most_active = 0;
+  for (auto _ : state) {
+    localization::RouteLocalizer localizer(*scenario.topology);
+    bool converged = false;
+    total = 0.0;
+    for (std::size_t start = 0; start < samples.size(); start += kWindow) {
+      const std::size_t end = std::min(samples.size(), start + kWindow);
+      bool confident_in_window = false;
+      const double begin = thread_cpu_seconds();
+      for (std::size_t i = start; i < end; ++i) {
+        localizer.add(samples[i]);
+        const auto estimate = localizer.estimate();
+        if (estimate && estimate->confidence >= localizer.options().confident) {
+          ++confident;
+          confident_in_window = true;
+        }
+      }
+      const double cpu = thread_cpu_seconds() - begin;
+      total += cpu;
+      const double window_s = static_cast<double>(end - start) / kRobotRateHz;
+      if (end - start == kWindow) worst = std::min(worst, window_s / cpu);
+      if (converged) {
+        converged_cpu += cpu;
+        converged_samples += end - start;
+      }
+      converged = converged || confident_in_window;
+      most_active = std::max(most_active, localizer.active_hypotheses());
+    }
+    state.SetIterationTime(total);
+  }
+  const double driven_s = static_cast<double>(samples.size()) / kRobotRateHz;
+  state.counters["junctions"] = static_cast<double>(scenario.topology->junctions().size());
+  state.counters["samples"] = static_cast<double>(samples.size());
+  state.counters["confident_samples"] = static_cast<double>(confident);
+  state.counters["most_active_hyp"] = static_cast<double>(most_active);
+  state.counters["x_realtime"] = driven_s / total;
+  state.counters["worst_10s_x_realtime"] = worst;
+  state.counters["converged_x_realtime"] =
+      converged_cpu > 0.0 ? static_cast<double>(converged_samples) / kRobotRateHz / converged_cpu : 0.0;
+}
+BENCHMARK(BM_LocalizeGridWalk)
+    ->ArgNames({"side", "jitter_dm", "metres"})
+    ->Args({30, 0, 2000})
+    ->Args({30, 30, 2000})
+    ->Args({300, 30, 600})
+    ->Args({300, 0, 300})
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kSecond);
 
 // Bytes of heap in use (glibc: small-chunk arena bytes plus mmapped large blocks).
 std::size_t heap_in_use() {
