@@ -134,7 +134,9 @@ OccupancyImport import_occupancy(const OccupancyMap& map, const OccupancyOptions
   for (SourceLine& line : result.corridor_lines) line.points = to_map(map, line.points);
 
   report("graph", 0.7);
-  result.graph = build_graph(result.corridor_lines, options.build, &stats.build);
+  BuildResult built = build_graph(result.corridor_lines, options.build);
+  result.graph = std::move(built.graph);
+  stats.build = std::move(built.report);
 
   std::map<int, FreeSpacePolygon> polygons;
   for (std::size_t i = 0; i < traced.size(); ++i) {

@@ -1,8 +1,12 @@
-// build_graph: checks the options, cleans the lines, runs the stages of internal.hpp in order
-// and writes the model::Graph and the BuildReport.
+// build_graph: checks the options, cleans the lines, nodes them and makes the straight corridors
+// (internal.hpp), runs the clean-up stages of stages.hpp on them and writes the model::Graph and
+// the BuildReport.
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <numeric>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "internal.hpp"
 #include "routegraph/error.hpp"
@@ -54,6 +58,17 @@ std::string clean_line(const SourceLine& line, CleanLine& clean) {
   return {};
 }
 
+// The clean index of every line a corridor of the staged graph came from (its provenance
+// holds them as text until write_graph).
+template <class Visit>
+void for_each_line(const model::Corridor& corridor, Visit&& visit) {
+  for (const std::string& text : corridor.provenance) {
+    std::uint32_t line = 0;
+    std::from_chars(text.data(), text.data() + text.size(), line);
+    visit(line);
+  }
+}
+
 // Which lines still contribute to a corridor; lines that stop contributing during a stage get
 // that stage's reason in the report.
 class LineTracker {
@@ -66,19 +81,31 @@ class LineTracker {
     for (const auto& c : graph.corridors)
       if (c.alive)
         for (std::uint32_t l : c.lines) now[l] = 1;
-    for (std::size_t l = 0; l < present_.size(); ++l)
-      if (present_[l] && !now[l]) report_.dropped.push_back({input[lines[l].input].id, reason});
-    present_ = std::move(now);
+    update(std::move(now), lines, input, reason);
+  }
+  void after(const model::Graph& graph, const std::vector<CleanLine>& lines, const std::vector<SourceLine>& input,
+             const char* reason) {
+    std::vector<char> now(present_.size(), 0);
+    for (const model::Corridor& c : graph.corridors) for_each_line(c, [&](std::uint32_t l) { now[l] = 1; });
+    update(std::move(now), lines, input, reason);
   }
   std::size_t present() const { return static_cast<std::size_t>(std::count(present_.begin(), present_.end(), 1)); }
 
  private:
+  void update(std::vector<char> now, const std::vector<CleanLine>& lines, const std::vector<SourceLine>& input,
+              const char* reason) {
+    for (std::size_t l = 0; l < present_.size(); ++l)
+      if (present_[l] && !now[l]) report_.dropped.push_back({input[lines[l].input].id, reason});
+    present_ = std::move(now);
+  }
   std::vector<char> present_;
   BuildReport& report_;
 };
 
-model::Graph write_graph(const WorkGraph& work, const std::vector<CleanLine>& lines, const std::vector<SourceLine>& input,
-                         const detail::StringTable& strings, const BuildOptions& options) {
+// The straight corridors as a model::Graph for the clean-up stages: nodes "n1", ... in
+// first-seen order, corridors stored in a direction they may be driven in, their original line
+// points as geometry, their clean line indices as provenance; the corners (bends) by id.
+model::Graph staged_graph(const WorkGraph& work, const detail::StringTable& strings, std::unordered_set<std::string>& corners) {
   std::vector<char> used(work.nodes.size(), 0);
   for (const auto& c : work.corridors)
     if (c.alive) used[c.from] = used[c.to] = 1;
@@ -93,21 +120,78 @@ model::Graph write_graph(const WorkGraph& work, const std::vector<CleanLine>& li
     const detail::WorkNode& node = work.nodes[n];
     model::Node out;
     out.id = node_id[n] = "n" + std::to_string(graph.nodes.size() + 1);
-    out.position = {std::round(node.position.x() * 1000.0) / 1000.0, std::round(node.position.y() * 1000.0) / 1000.0};
+    out.position = node.position;
     if (node.level) out.level = strings.text(node.level);
+    if (node.bend) corners.insert(out.id);
     graph.nodes.push_back(std::move(out));
   }
   for (const auto& c : work.corridors) {
     if (!c.alive) continue;
     model::Corridor out;
     out.id = "c" + std::to_string(graph.corridors.size() + 1);
-    const bool reverse = !c.attributes.forward;  // one-way against the drawing: store it driven from -> to
+    const bool reverse = !c.attributes.forward;  // one-way against the drawing: stored driven from -> to
     out.from = node_id[reverse ? c.to : c.from];
     out.to = node_id[reverse ? c.from : c.to];
     out.oneway = !(c.attributes.forward && c.attributes.backward);
-    out.width = c.attributes.width ? c.attributes.width : options.default_width_m;
+    out.width = c.attributes.width;
     if (c.attributes.name) out.name = strings.text(c.attributes.name);
-    for (std::uint32_t l : c.lines) {
+    for (std::uint32_t l : c.lines) out.provenance.push_back(std::to_string(l));
+    if (!c.shape.empty()) {
+      out.geometry.push_back(work.nodes[c.from].position);
+      out.geometry.insert(out.geometry.end(), c.shape.begin(), c.shape.end());
+      out.geometry.push_back(work.nodes[c.to].position);
+      if (reverse) std::reverse(out.geometry.begin(), out.geometry.end());
+    }
+    graph.corridors.push_back(std::move(out));
+  }
+  return graph;
+}
+
+// What the stages cannot read from the staged graph: each corridor's level (that of its first
+// line with one: the chains' rule) and OSM layer (that of its last line), the corners.
+StageHints staged_hints(const std::vector<CleanLine>& lines, const detail::StringTable& strings,
+                        const std::unordered_set<std::string>& corners) {
+  StageHints hints;
+  hints.plane = [&lines, &strings](const model::Corridor& corridor) {
+    std::uint32_t first_level = 0xffffffffu, last = 0;
+    for_each_line(corridor, [&](std::uint32_t l) {
+      if (lines[l].level && l < first_level) first_level = l;
+      last = std::max(last, l);
+    });
+    StageHints::Plane plane;
+    if (first_level != 0xffffffffu) plane.level = strings.text(lines[first_level].level);
+    plane.layer = lines[last].layer;
+    return plane;
+  };
+  hints.corner = [&corners](const model::Node& node) { return corners.count(node.id) > 0; };
+  return hints;
+}
+
+// The output: nodes "n1", ... and corridors "c1", ... in the staged graph's order, straight,
+// positions on the 1 mm grid, provenance the lines' ids in input order.
+model::Graph write_graph(const model::Graph& staged, const std::vector<CleanLine>& lines, const std::vector<SourceLine>& input,
+                         const BuildOptions& options) {
+  model::Graph graph;
+  std::unordered_map<std::string, std::string> node_id;
+  for (const model::Node& node : staged.nodes) {
+    model::Node out;
+    out.id = node_id[node.id] = "n" + std::to_string(graph.nodes.size() + 1);
+    out.position = {std::round(node.position.x() * 1000.0) / 1000.0, std::round(node.position.y() * 1000.0) / 1000.0};
+    out.level = node.level;
+    graph.nodes.push_back(std::move(out));
+  }
+  for (const model::Corridor& c : staged.corridors) {
+    model::Corridor out;
+    out.id = "c" + std::to_string(graph.corridors.size() + 1);
+    out.from = node_id.at(c.from);
+    out.to = node_id.at(c.to);
+    out.oneway = c.oneway;
+    out.width = c.width ? c.width : options.default_width_m;
+    out.name = c.name;
+    std::vector<std::uint32_t> used;
+    for_each_line(c, [&](std::uint32_t l) { used.push_back(l); });
+    std::sort(used.begin(), used.end());
+    for (std::uint32_t l : used) {
       const std::string& id = input[lines[l].input].id;
       if (std::find(out.provenance.begin(), out.provenance.end(), id) == out.provenance.end()) out.provenance.push_back(id);
     }
@@ -116,13 +200,21 @@ model::Graph write_graph(const WorkGraph& work, const std::vector<CleanLine>& li
   return graph;
 }
 
+// The reason a line stops contributing in a clean-up stage, or nullptr if none can.
+const char* reason_of(const std::string& stage) {
+  if (stage == "consolidate_junctions") return "inside a consolidated junction";
+  if (stage == "snap_to_grid") return "shorter than 1 mm";
+  if (stage == "drop_fragments") return "only dead-end fragments shorter than min_fragment_m";
+  if (stage == "keep_largest_component") return "in a smaller connected component";
+  return nullptr;
+}
+
 }  // namespace
 
-model::Graph build_graph(const std::vector<SourceLine>& lines, const BuildOptions& options, BuildReport* report) {
+BuildResult build_graph(const std::vector<SourceLine>& lines, const BuildOptions& options) {
   check_options(options);
-  BuildReport local;
-  BuildReport& r = report ? *report : local;
-  r = BuildReport{};
+  BuildResult result;
+  BuildReport& r = result.report;
   r.lines_in = lines.size();
 
   detail::StringTable strings;
@@ -144,36 +236,30 @@ model::Graph build_graph(const std::vector<SourceLine>& lines, const BuildOption
   r.crossings = noded.crossings;
   r.snapped_ends = noded.snapped_ends;
   bool crossings_left = false;
-  WorkGraph work = detail::build_corridors(clean, noded, options, r.bends, crossings_left);
+  const WorkGraph work = detail::build_corridors(clean, noded, options, r.bends, crossings_left);
   LineTracker tracker(clean.size(), r);
   tracker.after(work, clean, lines, "collapsed to a point by snapping");
 
-  r.consolidated = detail::consolidate(work, options.consolidate_tolerance_m);
-  tracker.after(work, clean, lines, "inside a consolidated junction");
-  // Moving junctions to their centroids can make corridors cross; so can a snapped end.
-  if (r.consolidated > 0 || crossings_left) r.crossings += detail::split_at_crossings(work);
-  detail::round_and_merge(work);
-  tracker.after(work, clean, lines, "shorter than 1 mm");
-  // Dropping a fragment can leave a straight degree-2 node (the stem of a T), dissolving one
-  // can leave a shorter dead end: repeat until nothing changes.
-  for (std::size_t dropped = 1; dropped > 0;) {
-    dropped = detail::drop_fragments(work, options.min_fragment_m);
-    r.fragments_dropped += dropped;
-    detail::dissolve_straight_nodes(work, options.bend_threshold_deg, options.straighten_tolerance_m);
+  // The clean-up: cleanup_pipeline's stages (stages.hpp), with node_crossings after
+  // consolidation if a snapped end left corridors crossing.
+  std::unordered_set<std::string> corners;
+  model::Graph graph = staged_graph(work, strings, corners);
+  detail::CleanupCounts counts;
+  for (const Stage& stage : detail::cleanup_stages(options, staged_hints(clean, strings, corners), crossings_left, &counts)) {
+    graph = stage.run(graph);
+    if (const char* reason = reason_of(stage.name)) tracker.after(graph, clean, lines, reason);
   }
-  tracker.after(work, clean, lines, "only dead-end fragments shorter than min_fragment_m");
-  detail::merge_duplicates(work);
-  if (options.keep_largest_component) {
-    r.nodes_in_smaller_components = detail::keep_largest(work);
-    tracker.after(work, clean, lines, "in a smaller connected component");
-  }
+  r.crossings += counts.crossings;
+  r.consolidated = counts.consolidated;
+  r.fragments_dropped = counts.fragments_dropped;
+  r.nodes_in_smaller_components = counts.nodes_in_smaller_components;
   r.lines_used = tracker.present();
 
-  model::Graph graph = write_graph(work, clean, lines, strings, options);
-  if (graph.corridors.empty())
+  result.graph = write_graph(graph, clean, lines, options);
+  if (result.graph.corridors.empty())
     throw InputError("lines", "no corridor remains of " + std::to_string(lines.size()) + " line(s) (" +
                          std::to_string(r.dropped.size()) + " dropped)");
-  return graph;
+  return result;
 }
 
 }  // namespace routegraph::importers

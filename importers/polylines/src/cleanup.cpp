@@ -175,10 +175,11 @@ std::size_t split_at_crossings(WorkGraph& graph) {
   return made.size();
 }
 
-void round_and_merge(WorkGraph& graph) {
+void round_and_merge(WorkGraph& graph, double resolution_m) {
   const Incidence incidence(graph);
-  // Groups per millimetre key; nodes of conflicting levels on one millimetre (a lift's
-  // landings) get groups of their own.
+  const double scale = 1.0 / resolution_m;  // 1000 exactly for 1 mm
+  // Groups per grid key; nodes of conflicting levels on one grid point (a lift's landings)
+  // get groups of their own.
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> groups_of;
   std::vector<std::vector<std::uint32_t>> groups;
   std::vector<Vec2> places;
@@ -186,8 +187,8 @@ void round_and_merge(WorkGraph& graph) {
   for (std::uint32_t n = 0; n < graph.nodes.size(); ++n) {
     if (!graph.nodes[n].alive || incidence.degree(n) == 0) continue;
     const Vec2& p = graph.nodes[n].position;
-    const auto x = std::llround(p.x() * 1000.0), y = std::llround(p.y() * 1000.0);
-    const Vec2 place(double(x) / 1000.0, double(y) / 1000.0);
+    const auto x = std::llround(p.x() * scale), y = std::llround(p.y() * scale);
+    const Vec2 place(double(x) / scale, double(y) / scale);
     const int level = graph.nodes[n].level;
     const std::uint64_t key = static_cast<std::uint64_t>(x) * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(y);
     std::vector<std::size_t>& candidates = groups_of[key];

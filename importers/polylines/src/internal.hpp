@@ -1,8 +1,9 @@
 #pragma once
 // Internal stages of build_graph (not installed). Data flows:
 //   SourceLine -> CleanLine (builder.cpp) -> Noded (noding.cpp: shared vertices, crossings,
-//   snaps) -> chains and straight corridors in a WorkGraph (chains.cpp) -> graph clean-up
-//   passes (cleanup.cpp) -> model::Graph (builder.cpp).
+//   snaps) -> chains and straight corridors in a WorkGraph (chains.cpp) -> model::Graph
+//   (builder.cpp) -> the clean-up stages of stages.hpp (stages.cpp, each running one pass of
+//   cleanup.cpp on a WorkGraph made from the graph) -> the output model::Graph (builder.cpp).
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "routegraph/importers/polylines/polylines.hpp"
+#include "routegraph/importers/polylines/stages.hpp"
 #include "routegraph/model/planar.hpp"
 
 namespace routegraph::importers::detail {
@@ -106,10 +108,18 @@ std::vector<std::uint32_t> merge_lines(const std::vector<std::uint32_t>& a, cons
 // Clean-up passes over the WorkGraph (cleanup.cpp). Each returns what it counted.
 std::size_t consolidate(WorkGraph& graph, double tolerance_m);       // nodes merged away
 std::size_t split_at_crossings(WorkGraph& graph);                    // crossing nodes made
-void round_and_merge(WorkGraph& graph);                              // 1 mm grid
+void round_and_merge(WorkGraph& graph, double resolution_m);         // grid (1 mm in build_graph)
 std::size_t drop_fragments(WorkGraph& graph, double min_length_m);  // corridors dropped
 void dissolve_straight_nodes(WorkGraph& graph, double bend_threshold_deg, double tolerance_m);
 void merge_duplicates(WorkGraph& graph);
 std::size_t keep_largest(WorkGraph& graph);                          // nodes dropped
+
+/// What build_graph reports of its clean-up stages.
+struct CleanupCounts {
+  std::size_t consolidated = 0, crossings = 0, fragments_dropped = 0, nodes_in_smaller_components = 0;
+};
+/// cleanup_pipeline (stages.hpp), with node_crossings after consolidation if `node_crossings`;
+/// the stages add what they count to *counts if given (it must outlive the pipeline's runs).
+Pipeline cleanup_stages(const BuildOptions& options, const StageHints& hints, bool node_crossings, CleanupCounts* counts);
 
 }  // namespace routegraph::importers::detail

@@ -1,9 +1,11 @@
 // The stage functions of stages.hpp: model::Graph -> the builder's WorkGraph -> one clean-up
-// pass of cleanup.cpp -> model::Graph. The passes are build_graph's own (no second copy).
+// pass of cleanup.cpp -> model::Graph. build_graph runs its clean-up through these very stages
+// (cleanup_stages), so there is one route.
 #include "routegraph/importers/polylines/stages.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -26,7 +28,11 @@ struct Working {
 
 bool fixed(const model::Corridor& corridor) { return corridor.vertical || corridor.measured_length; }
 
-Working to_work(const model::Graph& graph) {
+// A fixed corridor's own layer: it crosses nothing and agrees with no other (OSM layers are
+// small numbers).
+constexpr int kFixedLayers = 1 << 30;
+
+Working to_work(const model::Graph& graph, const StageHints& hints) {
   Working w;
   std::unordered_map<std::string, std::uint32_t> index;
   index.reserve(graph.nodes.size());
@@ -37,6 +43,7 @@ Working to_work(const model::Graph& graph) {
     work.position = node.position;
     work.level = w.strings.intern(node.level);
     work.rank = n;
+    work.bend = hints.corner && hints.corner(node);
     w.work.nodes.push_back(work);
   }
   w.isolated.assign(graph.nodes.size(), 1);
@@ -53,10 +60,15 @@ Working to_work(const model::Graph& graph) {
     work.attributes.backward = !corridor.oneway;
     work.attributes.width = corridor.width;
     work.attributes.name = w.strings.intern(corridor.name);
-    const int from_level = w.work.nodes[work.from].level, to_level = w.work.nodes[work.to].level;
-    work.attributes.level = from_level == to_level ? from_level : 0;
-    // A fixed corridor has a layer of its own: it crosses nothing and agrees with no other.
-    work.attributes.layer = fixed(corridor) ? static_cast<int>(c) + 1 : 0;
+    if (hints.plane) {
+      const StageHints::Plane plane = hints.plane(corridor);
+      work.attributes.level = w.strings.intern(plane.level);
+      work.attributes.layer = plane.layer;
+    } else {
+      const int from_level = w.work.nodes[work.from].level, to_level = w.work.nodes[work.to].level;
+      work.attributes.level = from_level == to_level ? from_level : 0;
+    }
+    if (fixed(corridor)) work.attributes.layer = kFixedLayers + static_cast<int>(c);
     work.lines = {c};
     if (corridor.geometry.size() > 2) work.shape.assign(corridor.geometry.begin() + 1, corridor.geometry.end() - 1);
     if (work.from == work.to) work.alive = false;  // a loop: no pass handles one (validation reports it)
@@ -143,78 +155,156 @@ void check_length(const char* stage, const char* name, double value) {
 
 }  // namespace
 
-model::Graph consolidate_junctions(const model::Graph& graph, const ConsolidateOptions& options) {
+namespace {
+
+void check_bend(const char* stage, double degrees) {
+  if (!std::isfinite(degrees) || degrees <= 0.0 || degrees >= 180.0)
+    throw ContractError(std::string(stage) + ": bend_threshold_deg must be in (0, 180), got " + std::to_string(degrees));
+}
+
+// One pass on the working graph of `graph`: pass(work) -> what it counts; the graph back.
+template <class Pass>
+std::pair<model::Graph, std::size_t> apply(const model::Graph& graph, const StageHints& hints, bool keep_merged_geometry,
+                                           bool drop_isolated, Pass&& pass) {
+  Working w = to_work(graph, hints);
+  const std::size_t count = pass(w.work);
+  return {from_work(graph, w, keep_merged_geometry, drop_isolated), count};
+}
+
+// The stages with what they count (for build_graph's report).
+std::pair<model::Graph, std::size_t> consolidate_counted(const model::Graph& graph, const ConsolidateOptions& options,
+                                                         const StageHints& hints, std::size_t& crossings) {
   check_length("consolidate_junctions", "tolerance_m", options.tolerance_m);
-  Working w = to_work(graph);
-  if (detail::consolidate(w.work, options.tolerance_m) > 0) detail::split_at_crossings(w.work);
-  return from_work(graph, w, false, false);
+  return apply(graph, hints, false, false, [&](WorkGraph& work) {
+    const std::size_t merged = detail::consolidate(work, options.tolerance_m);
+    // Moving junctions to their centroids can make corridors cross.
+    if (merged > 0) crossings += detail::split_at_crossings(work);
+    return merged;
+  });
 }
 
-model::Graph node_crossings(const model::Graph& graph) {
-  Working w = to_work(graph);
-  detail::split_at_crossings(w.work);
-  return from_work(graph, w, false, false);
+std::pair<model::Graph, std::size_t> crossings_counted(const model::Graph& graph, const StageHints& hints) {
+  return apply(graph, hints, false, false, [](WorkGraph& work) { return detail::split_at_crossings(work); });
 }
 
-model::Graph drop_fragments(const model::Graph& graph, const FragmentOptions& options) {
+std::pair<model::Graph, std::size_t> fragments_counted(const model::Graph& graph, const FragmentOptions& options,
+                                                       const StageHints& hints) {
   check_length("drop_fragments", "min_length_m", options.min_length_m);
-  Working w = to_work(graph);
-  detail::drop_fragments(w.work, options.min_length_m);
-  return from_work(graph, w, false, false);
+  return apply(graph, hints, false, false, [&](WorkGraph& work) { return detail::drop_fragments(work, options.min_length_m); });
 }
 
-model::Graph straighten(const model::Graph& graph, const StraightenOptions& options) {
+std::pair<model::Graph, std::size_t> largest_counted(const model::Graph& graph, const StageHints& hints) {
+  return apply(graph, hints, false, true, [](WorkGraph& work) { return detail::keep_largest(work); });
+}
+
+}  // namespace
+
+model::Graph consolidate_junctions(const model::Graph& graph, const ConsolidateOptions& options, const StageHints& hints) {
+  std::size_t crossings = 0;
+  return consolidate_counted(graph, options, hints, crossings).first;
+}
+
+model::Graph node_crossings(const model::Graph& graph, const StageHints& hints) { return crossings_counted(graph, hints).first; }
+
+model::Graph snap_to_grid(const model::Graph& graph, const GridOptions& options, const StageHints& hints) {
+  if (!std::isfinite(options.resolution_m) || options.resolution_m <= 0.0)
+    throw ContractError("snap_to_grid: resolution_m must be finite and > 0, got " + std::to_string(options.resolution_m));
+  return apply(graph, hints, false, false, [&](WorkGraph& work) {
+           detail::round_and_merge(work, options.resolution_m);
+           return std::size_t(0);
+         })
+      .first;
+}
+
+model::Graph drop_fragments(const model::Graph& graph, const FragmentOptions& options, const StageHints& hints) {
+  return fragments_counted(graph, options, hints).first;
+}
+
+model::Graph straighten(const model::Graph& graph, const StraightenOptions& options, const StageHints& hints) {
   check_length("straighten", "tolerance_m", options.tolerance_m);
-  if (!std::isfinite(options.bend_threshold_deg) || options.bend_threshold_deg <= 0.0 || options.bend_threshold_deg >= 180.0)
-    throw ContractError("straighten: bend_threshold_deg must be in (0, 180), got " + std::to_string(options.bend_threshold_deg));
-  Working w = to_work(graph);
-  detail::dissolve_straight_nodes(w.work, options.bend_threshold_deg, options.tolerance_m);
-  return from_work(graph, w, options.keep_geometry, false);
+  check_bend("straighten", options.bend_threshold_deg);
+  return apply(graph, hints, options.keep_geometry, false, [&](WorkGraph& work) {
+           detail::dissolve_straight_nodes(work, options.bend_threshold_deg, options.tolerance_m);
+           return std::size_t(0);
+         })
+      .first;
 }
 
-model::Graph merge_duplicate_corridors(const model::Graph& graph) {
-  Working w = to_work(graph);
-  detail::merge_duplicates(w.work);
-  return from_work(graph, w, false, false);
+model::Graph merge_duplicate_corridors(const model::Graph& graph, const StageHints& hints) {
+  return apply(graph, hints, false, false, [](WorkGraph& work) {
+           detail::merge_duplicates(work);
+           return std::size_t(0);
+         })
+      .first;
 }
 
-model::Graph keep_largest_component(const model::Graph& graph) {
-  Working w = to_work(graph);
-  detail::keep_largest(w.work);
-  return from_work(graph, w, false, true);
+model::Graph keep_largest_component(const model::Graph& graph, const StageHints& hints) {
+  return largest_counted(graph, hints).first;
 }
 
-Pipeline cleanup_pipeline(const BuildOptions& options) {
+namespace detail {
+
+Pipeline cleanup_stages(const BuildOptions& options, const StageHints& hints, bool node_crossings, CleanupCounts* counts) {
+  check_length("cleanup_pipeline", "consolidate_tolerance_m", options.consolidate_tolerance_m);
+  check_length("cleanup_pipeline", "min_fragment_m", options.min_fragment_m);
+  check_length("cleanup_pipeline", "straighten_tolerance_m", options.straighten_tolerance_m);
+  check_bend("cleanup_pipeline", options.bend_threshold_deg);
+  // The stages' counts: the caller's, else a private one that lives as long as the stages.
+  const std::shared_ptr<CleanupCounts> shared =
+      counts ? std::shared_ptr<CleanupCounts>(counts, [](CleanupCounts*) {}) : std::make_shared<CleanupCounts>();
   Pipeline pipeline;
-  pipeline.push_back({"consolidate_junctions", [tolerance = options.consolidate_tolerance_m](const model::Graph& g) {
-                        return consolidate_junctions(g, {tolerance});
-                      }});
-  pipeline.push_back({"drop_fragments", [options](const model::Graph& g) {
-                        // As build_graph: dropping a fragment can leave a straight node, dissolving
-                        // one a shorter dead end; repeat until nothing changes.
+  if (options.consolidate_tolerance_m > 0.0)
+    pipeline.push_back({"consolidate_junctions", [shared, hints, tolerance = options.consolidate_tolerance_m](const model::Graph& g) {
+                          auto [out, merged] = consolidate_counted(g, {tolerance}, hints, shared->crossings);
+                          shared->consolidated += merged;
+                          return out;
+                        }});
+  if (node_crossings)
+    pipeline.push_back({"node_crossings", [shared, hints](const model::Graph& g) {
+                          auto [out, made] = crossings_counted(g, hints);
+                          shared->crossings += made;
+                          return out;
+                        }});
+  pipeline.push_back({"snap_to_grid", [hints](const model::Graph& g) { return snap_to_grid(g, {0.001}, hints); }});
+  pipeline.push_back({"drop_fragments", [shared, hints, options](const model::Graph& g) {
+                        // Dropping a fragment can leave a straight node, dissolving one a shorter
+                        // dead end: in turn until a drop drops nothing.
                         model::Graph out = g;
-                        for (std::size_t before = out.corridors.size() + 1; out.corridors.size() < before;) {
-                          before = out.corridors.size();
-                          out = straighten(drop_fragments(out, {options.min_fragment_m}),
-                                           {options.bend_threshold_deg, options.straighten_tolerance_m, false});
+                        for (std::size_t dropped = 1; dropped > 0;) {
+                          auto [after, n] = fragments_counted(out, {options.min_fragment_m}, hints);
+                          dropped = n;
+                          shared->fragments_dropped += n;
+                          out = straighten(after, {options.bend_threshold_deg, options.straighten_tolerance_m, true}, hints);
                         }
                         return out;
                       }});
-  pipeline.push_back({"merge_duplicate_corridors", [](const model::Graph& g) { return merge_duplicate_corridors(g); }});
+  pipeline.push_back({"merge_duplicate_corridors", [hints](const model::Graph& g) { return merge_duplicate_corridors(g, hints); }});
   if (options.keep_largest_component)
-    pipeline.push_back({"keep_largest_component", [](const model::Graph& g) { return keep_largest_component(g); }});
+    pipeline.push_back({"keep_largest_component", [shared, hints](const model::Graph& g) {
+                          auto [out, dropped] = largest_counted(g, hints);
+                          shared->nodes_in_smaller_components += dropped;
+                          return out;
+                        }});
   return pipeline;
 }
 
-model::Graph run_pipeline(model::Graph graph, const Pipeline& pipeline, std::vector<StageRecord>* records) {
+}  // namespace detail
+
+Pipeline cleanup_pipeline(const BuildOptions& options, const StageHints& hints) {
+  return detail::cleanup_stages(options, hints, false, nullptr);
+}
+
+PipelineResult run_pipeline(model::Graph graph, const Pipeline& pipeline) {
+  PipelineResult result;
   for (const Stage& stage : pipeline) {
     StageRecord record{stage.name, graph.nodes.size(), 0, graph.corridors.size(), 0};
     graph = stage.run(graph);
     record.nodes_after = graph.nodes.size();
     record.corridors_after = graph.corridors.size();
-    if (records) records->push_back(std::move(record));
+    result.records.push_back(std::move(record));
   }
-  return graph;
+  result.graph = std::move(graph);
+  return result;
 }
 
 }  // namespace routegraph::importers

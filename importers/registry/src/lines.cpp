@@ -47,19 +47,20 @@ ImportResult build(const std::filesystem::path& input, const std::vector<SourceL
   BuildOptions build = options.build;
   build.keep_largest_component = !options.keep_all_components;
   if (options.default_width_m) build.default_width_m = options.default_width_m;
-  BuildReport report;
+  BuildResult built;
   ImportResult result;
   try {
-    result.graph = build_graph(lines, build, &report);
+    built = build_graph(lines, build);
   } catch (const InputError& error) {
     if (error.source() != "lines") throw;
     throw InputError(input.string(), error.line(), error.element(),
                      error.message() + (lines.empty() ? " (the file has no line to import)" : ""));
   }
+  result.graph = std::move(built.graph);
   result.report = std::move(reader);
   if (origin) result.graph.origin = *origin;
-  const ReportJson built = to_json(report);  // a named object: items() of a temporary would dangle
-  for (const auto& [key, value] : built.items()) result.report[key] = value;
+  const ReportJson counts = to_json(built.report);  // a named object: items() of a temporary would dangle
+  for (const auto& [key, value] : counts.items()) result.report[key] = value;
   return result;
 }
 

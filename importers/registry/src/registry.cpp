@@ -121,9 +121,9 @@ ImportResult import_file(std::string_view kind, const std::filesystem::path& inp
   if (!importer) throw UsageError("unknown import kind '" + std::string(kind) + "' (known: " + importer_names() + ")");
   ImportResult result = importer->run(input, options);
   if (options.stages.empty()) return result;
-  std::vector<StageRecord> records;
-  result.graph = run_pipeline(std::move(result.graph), options.stages, &records);
-  result.report["stages"] = to_json(records);
+  PipelineResult staged = run_pipeline(std::move(result.graph), options.stages);
+  result.graph = std::move(staged.graph);
+  result.report["stages"] = to_json(staged.records);
   return result;
 }
 

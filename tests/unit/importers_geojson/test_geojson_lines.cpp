@@ -181,8 +181,7 @@ TEST(GeojsonLines, CrossBuildsAValidGraph) {
   // Two streets crossing in the middle: build_graph makes the crossing a junction.
   const auto result = parse(collection(line_feature(R"({"id": "ns", "width": 3})", "[[0, -0.001], [0, 0.001]]") + "," +
                                        line_feature(R"({"id": "ew"})", "[[-0.001, 0], [0.001, 0]]")));
-  BuildReport report;
-  model::Graph graph = build_graph(result.lines, {}, &report);
+  const auto [graph, report] = build_graph(result.lines, {});
   EXPECT_EQ(graph.nodes.size(), 5u);
   EXPECT_EQ(graph.corridors.size(), 4u);
   EXPECT_EQ(report.crossings, 1u);

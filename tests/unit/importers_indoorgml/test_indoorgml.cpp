@@ -163,8 +163,7 @@ TEST(IndoorGml, FjkHausBuildsAValidGraph) {
     EXPECT_GE(line.points.size(), 2u) << line.id;
     for (const Vec2& p : line.points) EXPECT_TRUE(p.x() >= 0 && p.x() < 100 && p.y() >= 0 && p.y() < 100) << line.id;
   }
-  importers::BuildReport report;
-  const model::Graph graph = importers::build_graph(out.lines, {}, &report);
+  const model::Graph graph = importers::build_graph(out.lines).graph;
   EXPECT_GE(graph.nodes.size(), 3u);
   EXPECT_FALSE(graph.corridors.empty());
   EXPECT_FALSE(validation::validate(graph).has_errors());
@@ -174,7 +173,7 @@ TEST(IndoorGml, FjkHausBuildsAValidGraph) {
   const auto floor = importers::indoorgml_lines(network, fjk.string(), ground);
   EXPECT_LT(floor.lines.size(), out.lines.size());
   for (const auto& line : floor.lines) EXPECT_EQ(line.level, "1");
-  EXPECT_FALSE(validation::validate(importers::build_graph(floor.lines)).has_errors());
+  EXPECT_FALSE(validation::validate(importers::build_graph(floor.lines).graph).has_errors());
 }
 
 }  // namespace

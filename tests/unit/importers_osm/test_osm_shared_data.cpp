@@ -83,8 +83,7 @@ TEST(OsmSharedData, CampusBuildsAValidGraph) {
   OsmOptions pedestrian;
   pedestrian.filter = OsmTagFilter::pedestrian();
   const auto result = read_osm_lines(path, pedestrian);
-  BuildReport build_report;
-  model::Graph graph = build_graph(result.lines, BuildOptions{}, &build_report);
+  auto [graph, build_report] = build_graph(result.lines, BuildOptions{});
   graph.origin = result.origin;
   const auto validation = validation::validate(graph);
   for (const auto& issue : validation.issues)
@@ -108,7 +107,7 @@ TEST(OsmSharedData, CampusBuildsAValidGraph) {
   OsmOptions roads;
   roads.filter = OsmTagFilter::parse("highway");
   const auto all = read_osm_lines(path, roads);
-  const model::Graph road_graph = build_graph(all.lines);
+  const model::Graph road_graph = build_graph(all.lines).graph;
   double road_length = 0.0;
   for (const auto& corridor : road_graph.corridors) road_length += model::corridor_length(road_graph, corridor);
   EXPECT_GT(road_length, 0.95 * total_length(all.lines));
@@ -128,8 +127,7 @@ TEST(OsmSharedData, CampusWalkDefaultIsOneNetwork) {
   REQUIRE_SHARED(path);
   const auto result = read_osm_lines(path);
   EXPECT_EQ(result.report.ways_read - result.report.ways_dropped.at(osm_drop::filtered_by_tags), 1187u);  // as OSMnx
-  BuildReport build_report;
-  model::Graph graph = build_graph(result.lines, BuildOptions{}, &build_report);
+  auto [graph, build_report] = build_graph(result.lines, BuildOptions{});
   EXPECT_NEAR(model::total_length(graph) / 1000.0, 258.8, 0.5);
   EXPECT_LT(build_report.nodes_in_smaller_components, 150u);
 }

@@ -20,11 +20,11 @@ TEST(Stages, CleanupPipelineOnTheOsmCampus) {
   pedestrian.filter = OsmTagFilter::pedestrian();
   const OsmLines read = read_osm_lines(osm, pedestrian);
   const BuildOptions options;
-  const model::Graph full = build_graph(read.lines, options);
+  const model::Graph full = build_graph(read.lines, options).graph;
   BuildOptions raw = options;
   raw.min_fragment_m = 0.0;
   raw.keep_largest_component = false;
-  const model::Graph staged = run_pipeline(build_graph(read.lines, raw), cleanup_pipeline(options));
+  const model::Graph staged = run_pipeline(build_graph(read.lines, raw).graph, cleanup_pipeline(options)).graph;
   const auto report = validation::validate(staged);
   EXPECT_FALSE(report.has_errors());
   for (const auto& issue : report.issues) EXPECT_NE(issue.check_id, "geometry.crossing_without_node") << issue.element_id;

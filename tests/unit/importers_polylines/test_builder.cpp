@@ -22,8 +22,7 @@ BuildOptions keep_all() {
 }
 
 TEST(BuildGraph, TwoLinesCrossingWithoutSharedVertexGetACrossingNode) {
-  BuildReport report;
-  const auto graph = build_graph({make_line("a", {{-10, 0}, {10, 0}}), make_line("b", {{0, -10}, {0, 10}})}, {}, &report);
+  const auto [graph, report] = build_graph({make_line("a", {{-10, 0}, {10, 0}}), make_line("b", {{0, -10}, {0, 10}})}, {});
   EXPECT_EQ(graph.corridors.size(), 4u);
   EXPECT_EQ(graph.nodes.size(), 5u);
   const model::Node* crossing = node_at(graph, {0, 0});
@@ -43,7 +42,7 @@ TEST(BuildGraph, TwoLinesCrossingWithoutSharedVertexGetACrossingNode) {
 TEST(BuildGraph, SharedVertexJoinsLines) {
   // b starts exactly on a's inner vertex, and c ends within 1e-10 m of it.
   const auto graph = build_graph({make_line("a", {{0, 0}, {10, 0}, {20, 0}}), make_line("b", {{10, 0}, {10, 10}}),
-                                  make_line("c", {{10, -10}, {10, -1e-10}})});
+                                  make_line("c", {{10, -10}, {10, -1e-10}})}).graph;
   const model::Node* junction = node_at(graph, {10, 0});
   ASSERT_NE(junction, nullptr);
   EXPECT_EQ(degree(graph, junction->id), 4u);
@@ -52,8 +51,7 @@ TEST(BuildGraph, SharedVertexJoinsLines) {
 }
 
 TEST(BuildGraph, SelfCrossingLineGetsANode) {
-  BuildReport report;
-  const auto graph = build_graph({make_line("loop", {{0, 0}, {10, 0}, {10, 10}, {5, 10}, {5, -5}})}, {}, &report);
+  const auto [graph, report] = build_graph({make_line("loop", {{0, 0}, {10, 0}, {10, 10}, {5, 10}, {5, -5}})}, {});
   const model::Node* crossing = node_at(graph, {5, 0});
   ASSERT_NE(crossing, nullptr);
   EXPECT_EQ(degree(graph, crossing->id), 4u);
@@ -70,9 +68,8 @@ TEST(BuildGraph, LineRunningBackAndForthOverItselfIsTheLineDrawnOnce) {
   const Vec2 stops[3] = {{0, 0}, {10, 0}, {10, 10}};  // an L, walked 0 1 2 1 0 1 2 1 ...
   for (int k = 0; k < 8000; ++k) bouncing.points.push_back(stops[(k % 4 == 3) ? 1 : k % 4]);
   const SourceLine crossing = make_line("cross", {{5, -5}, {5, 5}});
-  BuildReport report;
-  const auto graph = build_graph({bouncing, crossing}, keep_all(), &report);
-  const auto once = build_graph({make_line("once", {{0, 0}, {10, 0}, {10, 10}}), crossing}, keep_all());
+  const auto [graph, report] = build_graph({bouncing, crossing}, keep_all());
+  const auto once = build_graph({make_line("once", {{0, 0}, {10, 0}, {10, 10}}), crossing}, keep_all()).graph;
   ASSERT_EQ(graph.nodes.size(), once.nodes.size());
   ASSERT_EQ(graph.corridors.size(), once.corridors.size());
   for (const auto& c : once.corridors) {
@@ -85,9 +82,7 @@ TEST(BuildGraph, LineRunningBackAndForthOverItselfIsTheLineDrawnOnce) {
 }
 
 TEST(BuildGraph, TNearMissIsSnapped) {
-  BuildReport report;
-  const auto graph =
-      build_graph({make_line("bar", {{-10, 0}, {10, 0}}), make_line("stem", {{0, -10}, {0, -0.3}})}, {}, &report);
+  const auto [graph, report] = build_graph({make_line("bar", {{-10, 0}, {10, 0}}), make_line("stem", {{0, -10}, {0, -0.3}})}, {});
   EXPECT_EQ(report.snapped_ends, 1u);
   EXPECT_EQ(graph.corridors.size(), 3u);
   const model::Node* junction = node_at(graph, {0, 0});
@@ -99,9 +94,7 @@ TEST(BuildGraph, TNearMissIsSnapped) {
 TEST(BuildGraph, NearMissBeyondToleranceStaysApart) {
   BuildOptions options = keep_all();
   options.snap_tolerance_m = 0.2;
-  BuildReport report;
-  const auto graph =
-      build_graph({make_line("bar", {{-10, 0}, {10, 0}}), make_line("stem", {{0, -10}, {0, -0.3}})}, options, &report);
+  const auto [graph, report] = build_graph({make_line("bar", {{-10, 0}, {10, 0}}), make_line("stem", {{0, -10}, {0, -0.3}})}, options);
   EXPECT_EQ(report.snapped_ends, 0u);
   EXPECT_EQ(graph.corridors.size(), 2u);
 }
@@ -110,8 +103,7 @@ TEST(BuildGraph, OvershootBecomesCrossingAndFragmentIsDropped) {
   const std::vector<SourceLine> lines = {make_line("bar", {{-10, 0}, {10, 0}}), make_line("stem", {{0, -10}, {0, 0.3}})};
   BuildOptions no_snap;
   no_snap.snap_tolerance_m = 0.2;  // below the overshoot: only the fragment rule removes it
-  BuildReport report;
-  const auto graph = build_graph(lines, no_snap, &report);
+  const auto [graph, report] = build_graph(lines, no_snap);
   EXPECT_EQ(report.crossings, 1u);
   EXPECT_EQ(report.snapped_ends, 0u);
   EXPECT_EQ(report.fragments_dropped, 1u);
@@ -121,10 +113,10 @@ TEST(BuildGraph, OvershootBecomesCrossingAndFragmentIsDropped) {
   EXPECT_EQ(degree(graph, node_at(graph, {0, 0})->id), 3u);
   expect_valid(graph);
   // With the default tolerance the overshooting end snaps back onto the crossing instead.
-  const auto snapped = build_graph(lines, {}, &report);
-  EXPECT_EQ(report.snapped_ends, 1u);
-  EXPECT_EQ(snapped.corridors.size(), 3u);
-  EXPECT_EQ(node_at(snapped, {0, 0.3}), nullptr);
+  const BuildResult snapped = build_graph(lines, {});
+  EXPECT_EQ(snapped.report.snapped_ends, 1u);
+  EXPECT_EQ(snapped.graph.corridors.size(), 3u);
+  EXPECT_EQ(node_at(snapped.graph, {0, 0.3}), nullptr);
 }
 
 TEST(BuildGraph, FragmentLengthIsMeasuredOverTheWholeDeadEndBranch) {
@@ -132,12 +124,12 @@ TEST(BuildGraph, FragmentLengthIsMeasuredOverTheWholeDeadEndBranch) {
   // with min_fragment_m = 1.5 it goes as a whole.
   const std::vector<SourceLine> lines = {make_line("bar", {{-10, 0}, {10, 0}}),
                                          make_line("spur", {{0, 0}, {0, 0.6}, {0.6, 0.6}})};
-  BuildReport report;
-  EXPECT_EQ(build_graph(lines, {}, &report).corridors.size(), 4u);
-  EXPECT_EQ(report.fragments_dropped, 0u);
+  const BuildResult kept = build_graph(lines, {});
+  EXPECT_EQ(kept.graph.corridors.size(), 4u);
+  EXPECT_EQ(kept.report.fragments_dropped, 0u);
   BuildOptions options;
   options.min_fragment_m = 1.5;
-  const auto graph = build_graph(lines, options, &report);
+  const auto [graph, report] = build_graph(lines, options);
   EXPECT_EQ(report.fragments_dropped, 2u);
   // The bar's middle node is straight now and dissolved: one corridor.
   EXPECT_EQ(graph.corridors.size(), 1u);
@@ -146,8 +138,7 @@ TEST(BuildGraph, FragmentLengthIsMeasuredOverTheWholeDeadEndBranch) {
 }
 
 TEST(BuildGraph, RightAngleIsABend) {
-  BuildReport report;
-  const auto graph = build_graph({make_line("l", {{0, 0}, {10, 0}, {10, 10}})}, {}, &report);
+  const auto [graph, report] = build_graph({make_line("l", {{0, 0}, {10, 0}, {10, 10}})}, {});
   EXPECT_EQ(graph.corridors.size(), 2u);
   EXPECT_EQ(report.bends, 1u);
   EXPECT_NE(corridor_between(graph, {0, 0}, {10, 0}), nullptr);
@@ -163,8 +154,7 @@ TEST(BuildGraph, ArcIsSplitIntoStraightCorridorsWithinTolerance) {
     const double a = k * std::numbers::pi / 180.0;
     arc.points.emplace_back(30.0 * std::cos(a), 30.0 * std::sin(a));
   }
-  BuildReport report;
-  const auto graph = build_graph({arc}, {}, &report);
+  const auto [graph, report] = build_graph({arc}, {});
   EXPECT_GE(graph.corridors.size(), 3u);  // the chord of 90 degrees is 8.8 m off the arc
   EXPECT_LE(graph.corridors.size(), 8u);
   EXPECT_EQ(report.bends, graph.corridors.size() - 1);
@@ -184,8 +174,7 @@ TEST(BuildGraph, ArcIsSplitIntoStraightCorridorsWithinTolerance) {
 }
 
 TEST(BuildGraph, GentlePolylineIsOneCorridor) {
-  BuildReport report;
-  const auto graph = build_graph({make_line("g", {{0, 0}, {10, 0.3}, {20, -0.2}, {30, 0.1}, {40, 0}})}, {}, &report);
+  const auto [graph, report] = build_graph({make_line("g", {{0, 0}, {10, 0.3}, {20, -0.2}, {30, 0.1}, {40, 0}})}, {});
   ASSERT_EQ(graph.corridors.size(), 1u);
   EXPECT_EQ(graph.nodes.size(), 2u);
   EXPECT_EQ(report.bends, 0u);
@@ -196,22 +185,22 @@ TEST(BuildGraph, LinesContinuingEachOtherMergeUnlessTheyDiffer) {
   SourceLine a = make_line("a", {{0, 0}, {10, 0}});
   SourceLine b = make_line("b", {{10, 0}, {20, 0.2}});
   {
-    const auto graph = build_graph({a, b});
+    const auto graph = build_graph({a, b}).graph;
     ASSERT_EQ(graph.corridors.size(), 1u);
     EXPECT_EQ(graph.corridors[0].provenance, (std::vector<std::string>{"a", "b"}));
   }
   b.width = 3.0;
-  EXPECT_EQ(build_graph({a, b}).corridors.size(), 2u);
+  EXPECT_EQ(build_graph({a, b}).graph.corridors.size(), 2u);
   b.width.reset();
   b.oneway = true;
-  EXPECT_EQ(build_graph({a, b}).corridors.size(), 2u);
+  EXPECT_EQ(build_graph({a, b}).graph.corridors.size(), 2u);
   b.oneway = false;
   b.level = "1";
-  EXPECT_EQ(build_graph({a, b}).corridors.size(), 2u);
+  EXPECT_EQ(build_graph({a, b}).graph.corridors.size(), 2u);
 }
 
 TEST(BuildGraph, RingWithoutJunctionIsSplitAtCorners) {
-  const auto graph = build_graph({make_line("square", {{0, 0}, {10, 0}, {10, 10}, {0, 10}, {0, 0}})});
+  const auto graph = build_graph({make_line("square", {{0, 0}, {10, 0}, {10, 10}, {0, 10}, {0, 0}})}).graph;
   EXPECT_EQ(graph.corridors.size(), 4u);
   EXPECT_EQ(graph.nodes.size(), 4u);
   expect_valid(graph);
@@ -223,14 +212,13 @@ TEST(BuildGraph, DualCarriagewayCrossingIsConsolidated) {
       make_line("h1", {{-30, 0}, {36, 0}}), make_line("h2", {{-30, 6}, {36, 6}}),
       make_line("v1", {{0, -30}, {0, 36}}), make_line("v2", {{6, -30}, {6, 36}})};
   {
-    const auto graph = build_graph(lines);
+    const auto graph = build_graph(lines).graph;
     EXPECT_EQ(graph.nodes.size(), 12u);
     EXPECT_EQ(graph.corridors.size(), 12u);
   }
   BuildOptions options;
   options.consolidate_tolerance_m = 10.0;
-  BuildReport report;
-  const auto graph = build_graph(lines, options, &report);
+  const auto [graph, report] = build_graph(lines, options);
   EXPECT_EQ(report.consolidated, 3u);
   const model::Node* centre = node_at(graph, {3, 3});
   ASSERT_NE(centre, nullptr);
@@ -243,7 +231,7 @@ TEST(BuildGraph, DualCarriagewayCrossingIsConsolidated) {
 TEST(BuildGraph, OnewayIsKeptInDrivingDirection) {
   SourceLine line = make_line("o", {{10, 0}, {0, 0}});
   line.oneway = true;
-  const auto graph = build_graph({line});
+  const auto graph = build_graph({line}).graph;
   ASSERT_EQ(graph.corridors.size(), 1u);
   EXPECT_TRUE(graph.corridors[0].oneway);
   EXPECT_EQ(graph.find_node(graph.corridors[0].from)->position, Vec2(10, 0));
@@ -255,14 +243,14 @@ TEST(BuildGraph, DuplicateOppositeOnewaysBecomeTwoWay) {
   SourceLine back = make_line("back", {{10, 0}, {0, 0}});
   there.oneway = back.oneway = true;
   {
-    const auto graph = build_graph({there, back});
+    const auto graph = build_graph({there, back}).graph;
     ASSERT_EQ(graph.corridors.size(), 1u);
     EXPECT_FALSE(graph.corridors[0].oneway);
     EXPECT_EQ(graph.corridors[0].provenance, (std::vector<std::string>{"there", "back"}));
   }
   SourceLine again = there;
   again.id = "again";
-  const auto graph = build_graph({there, again});
+  const auto graph = build_graph({there, again}).graph;
   ASSERT_EQ(graph.corridors.size(), 1u);
   EXPECT_TRUE(graph.corridors[0].oneway);
 }
@@ -270,7 +258,7 @@ TEST(BuildGraph, DuplicateOppositeOnewaysBecomeTwoWay) {
 TEST(BuildGraph, DuplicatePathsBetweenTheSameNodesAreMerged) {
   // Two different lines between the same junctions that straighten to the same corridor.
   const auto graph = build_graph({make_line("a", {{0, 0}, {10, 0}}), make_line("b", {{0, 0}, {5, 0.4}, {10, 0}}),
-                                  make_line("c", {{0, 0}, {-10, 0}}), make_line("d", {{10, 0}, {20, 0}})});
+                                  make_line("c", {{0, 0}, {-10, 0}}), make_line("d", {{10, 0}, {20, 0}})}).graph;
   ASSERT_NE(corridor_between(graph, {0, 0}, {10, 0}), nullptr);
   EXPECT_EQ(graph.corridors.size(), 3u);
   EXPECT_EQ(corridor_between(graph, {0, 0}, {10, 0})->provenance, (std::vector<std::string>{"a", "b"}));
@@ -278,15 +266,13 @@ TEST(BuildGraph, DuplicatePathsBetweenTheSameNodesAreMerged) {
 }
 
 TEST(BuildGraph, ProvenanceOfOverlappingLinesIsMerged) {
-  const auto graph = build_graph({make_line("osm:way/1", {{0, 0}, {10, 0}}), make_line("osm:way/2", {{0, 0}, {10, 0}})});
+  const auto graph = build_graph({make_line("osm:way/1", {{0, 0}, {10, 0}}), make_line("osm:way/2", {{0, 0}, {10, 0}})}).graph;
   ASSERT_EQ(graph.corridors.size(), 1u);
   EXPECT_EQ(graph.corridors[0].provenance, (std::vector<std::string>{"osm:way/1", "osm:way/2"}));
 }
 
 TEST(BuildGraph, ShortIsolatedLineIsDroppedAsFragment) {
-  BuildReport report;
-  const auto graph =
-      build_graph({make_line("long", {{0, 0}, {10, 0}}), make_line("tiny", {{50, 50}, {50.5, 50}})}, keep_all(), &report);
+  const auto [graph, report] = build_graph({make_line("long", {{0, 0}, {10, 0}}), make_line("tiny", {{50, 50}, {50.5, 50}})}, keep_all());
   EXPECT_EQ(graph.corridors.size(), 1u);
   EXPECT_EQ(report.fragments_dropped, 1u);
   ASSERT_EQ(report.dropped.size(), 1u);
@@ -296,12 +282,10 @@ TEST(BuildGraph, ShortIsolatedLineIsDroppedAsFragment) {
 }
 
 TEST(BuildGraph, DegenerateLinesAreDroppedWithReason) {
-  BuildReport report;
   const double nan = std::nan("");
-  const auto graph = build_graph({make_line("one", {{0, 0}}), make_line("same", {{1, 1}, {1, 1}, {1, 1 + 1e-12}}),
+  const auto [graph, report] = build_graph({make_line("one", {{0, 0}}), make_line("same", {{1, 1}, {1, 1}, {1, 1 + 1e-12}}),
                                   make_line("nan", {{0, 0}, {nan, 1}}), make_line("far", {{0, 0}, {2e7, 0}}),
-                                  make_line("good", {{0, 0}, {10, 0}})},
-                                 {}, &report);
+                                  make_line("good", {{0, 0}, {10, 0}})});
   EXPECT_EQ(graph.corridors.size(), 1u);
   EXPECT_EQ(report.lines_in, 5u);
   EXPECT_EQ(report.lines_used, 1u);
@@ -316,17 +300,16 @@ TEST(BuildGraph, DegenerateLinesAreDroppedWithReason) {
 }
 
 TEST(BuildGraph, SmallerComponentIsDropped) {
-  BuildReport report;
-  const auto graph = build_graph({make_line("a", {{-10, 0}, {10, 0}}), make_line("b", {{0, -10}, {0, 10}}),
+  const auto [graph, report] = build_graph({make_line("a", {{-10, 0}, {10, 0}}), make_line("b", {{0, -10}, {0, 10}}),
                                   make_line("island", {{100, 100}, {120, 100}})},
-                                 {}, &report);
+                                 {});
   EXPECT_EQ(graph.corridors.size(), 4u);
   EXPECT_EQ(report.nodes_in_smaller_components, 2u);
   ASSERT_EQ(report.dropped.size(), 1u);
   EXPECT_EQ(report.dropped[0].id, "island");
   EXPECT_EQ(report.dropped[0].reason, "in a smaller connected component");
   EXPECT_EQ(report.lines_used, 2u);
-  EXPECT_EQ(build_graph({make_line("a", {{-10, 0}, {10, 0}}), make_line("island", {{100, 100}, {120, 100}})}, keep_all())
+  EXPECT_EQ(build_graph({make_line("a", {{-10, 0}, {10, 0}}), make_line("island", {{100, 100}, {120, 100}})}, keep_all()).graph
                 .corridors.size(),
             2u);
 }
@@ -336,8 +319,7 @@ TEST(BuildGraph, LevelIsKeptAndDifferentLevelsDoNotCross) {
   SourceLine lower = make_line("lower", {{0, -10}, {0, 10}});
   upper.level = "2";
   lower.level = "1";
-  BuildReport report;
-  const auto graph = build_graph({upper, lower}, keep_all(), &report);
+  const auto [graph, report] = build_graph({upper, lower}, keep_all());
   EXPECT_EQ(report.crossings, 0u);
   EXPECT_EQ(graph.corridors.size(), 2u);
   ASSERT_NE(node_at(graph, {-10, 0}), nullptr);
@@ -346,7 +328,7 @@ TEST(BuildGraph, LevelIsKeptAndDifferentLevelsDoNotCross) {
   expect_valid(graph);
   // Same level: they cross.
   lower.level = "2";
-  EXPECT_EQ(build_graph({upper, lower}).corridors.size(), 4u);
+  EXPECT_EQ(build_graph({upper, lower}).graph.corridors.size(), 4u);
 }
 
 TEST(BuildGraph, FloorsDrawnOnTopOfEachOtherShareNoVertexSnapOrCluster) {
@@ -367,8 +349,7 @@ TEST(BuildGraph, FloorsDrawnOnTopOfEachOtherShareNoVertexSnapOrCluster) {
   lines.insert(lines.end(), {stem0, stem1, spur});
   BuildOptions options = keep_all();
   options.consolidate_tolerance_m = 5.0;
-  BuildReport report;
-  const auto graph = build_graph(lines, options, &report);
+  const auto [graph, report] = build_graph(lines, options);
   EXPECT_EQ(report.snapped_ends, 0u);
   EXPECT_EQ(report.crossings, 2u) << "the two Ts, one per floor";
   EXPECT_EQ(report.consolidated, 0u);
@@ -392,8 +373,7 @@ TEST(BuildGraph, ACurvedBridgeIsStraightenedLikeAnyLine) {
   SourceLine footway = make_line("footway", {{0, -10}, {0, 10}});
   SourceLine bridge = make_line("bridge", {{-10, 0}, {-5, 0.05}, {0, 0}, {5, -0.05}, {10, 0}});
   bridge.layer = 1;
-  BuildReport report;
-  const auto graph = build_graph({footway, bridge}, keep_all(), &report);
+  const auto [graph, report] = build_graph({footway, bridge}, keep_all());
   EXPECT_EQ(report.crossings, 0u);
   EXPECT_EQ(graph.nodes.size(), 4u);
   EXPECT_EQ(graph.corridors.size(), 2u);
@@ -406,8 +386,7 @@ TEST(BuildGraph, LinesOnDifferentLayersCrossWithoutMeetingButJoinAtSharedVertice
   SourceLine bridge = make_line("bridge", {{-10, 0}, {10, 0}});
   bridge.layer = 1;
   SourceLine ramp = make_line("ramp", {{10, 0}, {20, 0.2}});
-  BuildReport report;
-  const auto graph = build_graph({footway, bridge, ramp}, keep_all(), &report);
+  const auto [graph, report] = build_graph({footway, bridge, ramp}, keep_all());
   EXPECT_EQ(report.crossings, 0u);
   EXPECT_EQ(node_at(graph, {0, 0}), nullptr);
   EXPECT_EQ(graph.corridors.size(), 3u);  // footway, bridge, ramp (joined at (10, 0))
@@ -416,12 +395,10 @@ TEST(BuildGraph, LinesOnDifferentLayersCrossWithoutMeetingButJoinAtSharedVertice
   // A tunnel end 0.3 m from the bridge does not snap onto it either.
   SourceLine tunnel = make_line("tunnel", {{5, -10}, {5, -0.3}});
   tunnel.layer = -1;
-  BuildReport snapped;
-  (void)build_graph({footway, bridge, tunnel}, keep_all(), &snapped);
-  EXPECT_EQ(snapped.snapped_ends, 0u);
+  EXPECT_EQ(build_graph({footway, bridge, tunnel}, keep_all()).report.snapped_ends, 0u);
   // The same lines on one layer meet.
   bridge.layer = 0;
-  EXPECT_EQ(build_graph({footway, bridge}).corridors.size(), 4u);
+  EXPECT_EQ(build_graph({footway, bridge}).graph.corridors.size(), 4u);
 }
 
 TEST(BuildGraph, WidthsNamesAndDefaultWidth) {
@@ -430,7 +407,7 @@ TEST(BuildGraph, WidthsNamesAndDefaultWidth) {
   wide.name = "Main hall";
   SourceLine plain = make_line("plain", {{10, 0}, {10, 10}});
   {
-    const auto graph = build_graph({wide, plain});
+    const auto graph = build_graph({wide, plain}).graph;
     EXPECT_EQ(corridor_between(graph, {0, 0}, {10, 0})->width, 2.5);
     EXPECT_EQ(corridor_between(graph, {0, 0}, {10, 0})->name, "Main hall");
     EXPECT_FALSE(corridor_between(graph, {10, 0}, {10, 10})->width.has_value());
@@ -439,13 +416,13 @@ TEST(BuildGraph, WidthsNamesAndDefaultWidth) {
   BuildOptions options;
   options.default_width_m = 1.2;
   plain.width = -1.0;  // invalid: treated as absent
-  const auto graph = build_graph({wide, plain}, options);
+  const auto graph = build_graph({wide, plain}, options).graph;
   EXPECT_EQ(corridor_between(graph, {0, 0}, {10, 0})->width, 2.5);
   EXPECT_EQ(corridor_between(graph, {10, 0}, {10, 10})->width, 1.2);
 }
 
 TEST(BuildGraph, CoordinatesAreRoundedToMillimetres) {
-  const auto graph = build_graph({make_line("a", {{0.00049, 0.1234567}, {10.0006, 0}})});
+  const auto graph = build_graph({make_line("a", {{0.00049, 0.1234567}, {10.0006, 0}})}).graph;
   ASSERT_EQ(graph.nodes.size(), 2u);
   EXPECT_EQ(graph.nodes[0].position, Vec2(0.0, 0.123));
   EXPECT_EQ(graph.nodes[1].position, Vec2(10.001, 0.0));
@@ -458,22 +435,22 @@ TEST(BuildGraph, OptionsOutOfRangeAreContractErrors) {
     change(options);
     return options;
   };
-  EXPECT_THROW(build_graph(lines, with([](BuildOptions& o) { o.snap_tolerance_m = -1; })), ContractError);
-  EXPECT_THROW(build_graph(lines, with([](BuildOptions& o) { o.consolidate_tolerance_m = std::nan(""); })), ContractError);
-  EXPECT_THROW(build_graph(lines, with([](BuildOptions& o) { o.straighten_tolerance_m = -0.1; })), ContractError);
-  EXPECT_THROW(build_graph(lines, with([](BuildOptions& o) { o.min_fragment_m = INFINITY; })), ContractError);
-  EXPECT_THROW(build_graph(lines, with([](BuildOptions& o) { o.bend_threshold_deg = 0; })), ContractError);
-  EXPECT_THROW(build_graph(lines, with([](BuildOptions& o) { o.bend_threshold_deg = 180; })), ContractError);
-  EXPECT_THROW(build_graph(lines, with([](BuildOptions& o) { o.default_width_m = 0.0; })), ContractError);
-  EXPECT_NO_THROW(build_graph(lines, with([](BuildOptions& o) { o.snap_tolerance_m = o.min_fragment_m = 0; })));
+  EXPECT_THROW(build_graph(lines, with([](BuildOptions& o) { o.snap_tolerance_m = -1; })).graph, ContractError);
+  EXPECT_THROW(build_graph(lines, with([](BuildOptions& o) { o.consolidate_tolerance_m = std::nan(""); })).graph, ContractError);
+  EXPECT_THROW(build_graph(lines, with([](BuildOptions& o) { o.straighten_tolerance_m = -0.1; })).graph, ContractError);
+  EXPECT_THROW(build_graph(lines, with([](BuildOptions& o) { o.min_fragment_m = INFINITY; })).graph, ContractError);
+  EXPECT_THROW(build_graph(lines, with([](BuildOptions& o) { o.bend_threshold_deg = 0; })).graph, ContractError);
+  EXPECT_THROW(build_graph(lines, with([](BuildOptions& o) { o.bend_threshold_deg = 180; })).graph, ContractError);
+  EXPECT_THROW(build_graph(lines, with([](BuildOptions& o) { o.default_width_m = 0.0; })).graph, ContractError);
+  EXPECT_NO_THROW(build_graph(lines, with([](BuildOptions& o) { o.snap_tolerance_m = o.min_fragment_m = 0; })).graph);
 }
 
 TEST(BuildGraph, NothingLeftIsAnInputError) {
-  EXPECT_THROW(build_graph({}), InputError);
-  EXPECT_THROW(build_graph({make_line("one", {{0, 0}})}), InputError);
-  EXPECT_THROW(build_graph({make_line("tiny", {{0, 0}, {0.5, 0}})}), InputError);
+  EXPECT_THROW(build_graph({}).graph, InputError);
+  EXPECT_THROW(build_graph({make_line("one", {{0, 0}})}).graph, InputError);
+  EXPECT_THROW(build_graph({make_line("tiny", {{0, 0}, {0.5, 0}})}).graph, InputError);
   try {
-    build_graph({make_line("one", {{0, 0}})});
+    build_graph({make_line("one", {{0, 0}})}).graph;
   } catch (const InputError& error) {
     EXPECT_EQ(error.source(), "lines");
   }

@@ -44,8 +44,7 @@ TEST(BuildGraphRandom, TwoHundredRandomLinesValidate) {
   for (unsigned seed = 1; seed <= 6; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const auto lines = random_lines(seed, 200);
-    BuildReport report;
-    const auto graph = build_graph(lines, {}, &report);
+    const auto [graph, report] = build_graph(lines, {});
     expect_well_formed(graph, report, lines.size());
     EXPECT_GT(report.crossings, 100u);  // 200 random lines in 100 m x 100 m cross a lot
   }
@@ -58,13 +57,14 @@ TEST(BuildGraphRandom, RandomLinesWithConsolidationAndWithoutSnapping) {
     BuildOptions options;
     options.consolidate_tolerance_m = 2.0;
     options.keep_largest_component = false;
-    BuildReport report;
-    expect_well_formed(build_graph(lines, options, &report), report, lines.size());
-    EXPECT_GT(report.consolidated, 0u);
+    const BuildResult consolidated = build_graph(lines, options);
+    expect_well_formed(consolidated.graph, consolidated.report, lines.size());
+    EXPECT_GT(consolidated.report.consolidated, 0u);
     options.snap_tolerance_m = 0.0;
     options.min_fragment_m = 0.0;
     options.straighten_tolerance_m = 3.0;
-    expect_well_formed(build_graph(lines, options, &report), report, lines.size());
+    const BuildResult unsnapped = build_graph(lines, options);
+    expect_well_formed(unsnapped.graph, unsnapped.report, lines.size());
   }
 }
 
@@ -91,8 +91,7 @@ std::vector<SourceLine> grid_lines(int side, int points) {
 TEST(BuildGraphRandom, JitteredGridIsStraightenedBetweenCrossings) {
   const int side = 30;
   const auto lines = grid_lines(side, 200);
-  BuildReport report;
-  const auto graph = build_graph(lines, {}, &report);
+  const auto [graph, report] = build_graph(lines, {});
   expect_well_formed(graph, report, lines.size());
   // Every interior crossing of the grid is a node of degree 4; the jitter is straightened away.
   EXPECT_EQ(report.crossings, std::size_t(side * side));
@@ -106,8 +105,7 @@ TEST(BuildGraphRandom, JitteredGridIsStraightenedBetweenCrossings) {
 // 1e6 points; run with --gtest_also_run_disabled_tests to see how long it takes.
 TEST(BuildGraphRandom, DISABLED_MillionPoints) {
   const auto lines = grid_lines(500, 1000);
-  BuildReport report;
-  const auto graph = build_graph(lines, {}, &report);
+  const auto [graph, report] = build_graph(lines, {});
   EXPECT_GT(graph.corridors.size(), 200000u);
 }
 

@@ -177,11 +177,10 @@ TEST(Stages, BadOptionsAndDanglingReferencesAreContractErrors) {
 TEST(Stages, RunPipelineRecordsEveryStage) {
   const model::Graph input = make_graph({{"a", 0, 0}, {"b", 10, 0}, {"c", 50, 0}, {"d", 60, 0}, {"e", 70, 0}},
                                         {{"ab", "a", "b"}, {"cd", "c", "d"}, {"de", "d", "e"}});
-  std::vector<StageRecord> records;
   BuildOptions options;
-  const model::Graph out = run_pipeline(input, cleanup_pipeline(options), &records);
+  const auto [out, records] = run_pipeline(input, cleanup_pipeline(options));
   ASSERT_EQ(records.size(), 4u);
-  EXPECT_EQ(records[0].name, "consolidate_junctions");
+  EXPECT_EQ(records[0].name, "snap_to_grid");  // consolidate_junctions only with a tolerance
   EXPECT_EQ(records[3].name, "keep_largest_component");
   EXPECT_EQ(records[1].corridors_after, 2u);  // c-d-e straightened into one
   EXPECT_EQ(records[3].nodes_after, 2u);      // a tie of two nodes each: the first component wins
@@ -189,7 +188,9 @@ TEST(Stages, RunPipelineRecordsEveryStage) {
   EXPECT_EQ(out.corridors[0].id, "ab");
   options.keep_largest_component = false;
   EXPECT_EQ(cleanup_pipeline(options).size(), 3u);
-  EXPECT_EQ(run_pipeline(input, {}).corridors.size(), 3u);
+  EXPECT_EQ(run_pipeline(input, {}).graph.corridors.size(), 3u);
+  options.consolidate_tolerance_m = 2.0;
+  EXPECT_EQ(cleanup_pipeline(options).front().name, "consolidate_junctions");
 }
 
 // build_graph's result is clean: its own clean-up stages change nothing in it.
@@ -198,8 +199,8 @@ TEST(Stages, CleanupPipelineLeavesABuildGraphResultUnchanged) {
   options.consolidate_tolerance_m = 3.0;
   const model::Graph built = build_graph({make_line("a", {{0, 0}, {30, 0}, {30, 20}}), make_line("b", {{10, -10}, {10, 10}}),
                                           make_line("c", {{29.6, 5}, {40, 5}}), make_line("d", {{100, 0}, {110, 0}})},
-                                         options);
-  const model::Graph again = run_pipeline(built, cleanup_pipeline(options));
+                                         options).graph;
+  const model::Graph again = run_pipeline(built, cleanup_pipeline(options)).graph;
   ASSERT_EQ(again.nodes.size(), built.nodes.size());
   ASSERT_EQ(again.corridors.size(), built.corridors.size());
   for (std::size_t i = 0; i < built.nodes.size(); ++i) {

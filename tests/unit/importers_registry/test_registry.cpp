@@ -82,8 +82,7 @@ TEST(Registry, OneCallImportsAsTheStagesByHand) {
   const std::filesystem::path osm = kSource / "tests/cli/import/okay-osm-campus-paths/paths.osm";
   const ImportResult result = import_file("osm", osm);
   const OsmLines read = read_osm_lines(osm);
-  BuildReport report;
-  const model::Graph by_hand = build_graph(read.lines, {}, &report);
+  const auto [by_hand, report] = build_graph(read.lines, {});
   ASSERT_EQ(result.graph.nodes.size(), by_hand.nodes.size());
   ASSERT_EQ(result.graph.corridors.size(), by_hand.corridors.size());
   for (std::size_t i = 0; i < by_hand.nodes.size(); ++i) EXPECT_EQ(result.graph.nodes[i].position, by_hand.nodes[i].position);

@@ -157,8 +157,7 @@ TEST(SvgLines, CentreLinesBuildTheExpectedGraph) {
     <line id="hall" x1="0" y1="0" x2="400" y2="0" data-width-m="2"/>
     <path id="branch" d="M 200 0 v 200"/>
     <polyline id="bent" points="400,0 400,100 500,100"/>)~", scale(0.1));
-  importers::BuildReport report;
-  const model::Graph graph = importers::build_graph(out.lines, {}, &report);
+  const model::Graph graph = importers::build_graph(out.lines).graph;
   // Nodes: hall ends (0,0), (40,0), the junction (20,0), the branch end (20,-20), the bend
   // (40,-10) and the bent end (50,-10).
   EXPECT_EQ(graph.nodes.size(), 6u);

@@ -74,6 +74,12 @@ struct BuildReport {
   std::vector<Dropped> dropped;
 };
 
+/// What build_graph made.
+struct BuildResult {
+  model::Graph graph;
+  BuildReport report;
+};
+
 /// Builds the route graph: nodes "n1", "n2", ... (first-seen order), corridors "c1", ... each
 /// straight (no bend geometry: every bend is a node), two-way unless all of its source lines
 /// are one-way in the same direction, with width (the lines' width, else default_width_m),
@@ -82,7 +88,8 @@ struct BuildReport {
 /// Never throws for bad lines (they are dropped and reported); throws ContractError for
 /// options out of range (negative or non-finite tolerances, bend_threshold_deg outside
 /// (0, 180)) and InputError(source = "lines") if no corridor remains.
-model::Graph build_graph(const std::vector<SourceLine>& lines, const BuildOptions& options = {},
-                         BuildReport* report = nullptr);
+/// The clean-up after straightening is cleanup_pipeline (stages.hpp), run on the straight
+/// corridors: the same stages any graph can be given.
+BuildResult build_graph(const std::vector<SourceLine>& lines, const BuildOptions& options = {});
 
 }  // namespace routegraph::importers
