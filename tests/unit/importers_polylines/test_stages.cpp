@@ -164,6 +164,34 @@ TEST(Stages, AOneWayCorridorKeepsItsDrivingDirection) {
   EXPECT_EQ(out.corridors[0].to, "a");
 }
 
+TEST(Stages, HintsKeepABridgeApartAndACornerStanding) {
+  // A bridge ab (layer 1) over the road cd: no crossing node with the hint, one without.
+  const model::Graph crossing = make_graph({{"a", 0, 0}, {"b", 10, 0}, {"c", 5, -5}, {"d", 5, 5}}, {{"ab", "a", "b"}, {"cd", "c", "d"}});
+  StageHints bridge;
+  bridge.plane = [](const model::Corridor& c) { return StageHints::Plane{std::nullopt, c.id == "ab" ? 1 : 0}; };
+  EXPECT_EQ(node_crossings(crossing, bridge).nodes.size(), 4u);
+  EXPECT_EQ(node_crossings(crossing).nodes.size(), 5u);
+  // A straight node stays if it is a corner; on different layers two corridors never merge.
+  const model::Graph line = make_graph({{"a", 0, 0}, {"b", 10, 0}, {"c", 20, 0}}, {{"ab", "a", "b"}, {"bc", "b", "c"}});
+  StageHints corner;
+  corner.corner = [](const model::Node& n) { return n.id == "b"; };
+  EXPECT_EQ(straighten(line, {}, corner).corridors.size(), 2u);
+  EXPECT_EQ(straighten(line, {}, bridge).corridors.size(), 2u);
+  EXPECT_EQ(straighten(line).corridors.size(), 1u);
+}
+
+TEST(Stages, SnapToGridMergesNodesOnOneGridPoint) {
+  const model::Graph input = make_graph({{"a", 0, 0}, {"b", 10.0002, 0}, {"b2", 10.0004, 0.0001}, {"c", 20, 0}},
+                                        {{"ab", "a", "b"}, {"b2c", "b2", "c"}});
+  const model::Graph out = snap_to_grid(input);
+  ASSERT_EQ(out.nodes.size(), 3u);
+  EXPECT_EQ(out.nodes[1].id, "b");
+  EXPECT_EQ(out.nodes[1].position, Vec2(10.0, 0.0));
+  EXPECT_EQ(corridor(out, "b2c")->from, "b");
+  EXPECT_EQ(snap_to_grid(input, {1.0}).nodes[1].position, Vec2(10.0, 0.0));
+  EXPECT_THROW(snap_to_grid(input, {0.0}), ContractError);
+}
+
 TEST(Stages, BadOptionsAndDanglingReferencesAreContractErrors) {
   const model::Graph input = make_graph({{"a", 0, 0}, {"b", 10, 0}}, {{"ab", "a", "b"}});
   EXPECT_THROW(drop_fragments(input, {-1.0}), ContractError);
