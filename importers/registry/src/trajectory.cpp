@@ -51,12 +51,12 @@ Importer trajectory_importer() {
     TrajectoryOptions trajectory = options.trajectory;
     if (options.default_width_m) trajectory.default_width_m = *options.default_width_m;
     trajectory.graph_name = options.graph_name;
-    TrajectoryReport report;
+    TrajectoryImport imported = import_trajectory(drive, trajectory);
     ImportResult result;
-    result.graph = import_trajectory(drive, trajectory, &report);
+    result.graph = std::move(imported.graph);
     result.report["corner_finder"] = corner_finder_name(trajectory.corners);
     result.report["merge_radius_m"] = merge_radius(trajectory);
-    const ReportJson counts = to_json(report);
+    const ReportJson counts = to_json(imported.report);
     result.report["samples"] = counts["samples"];
     result.report["skipped_lines"] = drive.skipped_lines;
     for (const auto& [key, value] : counts.items())

@@ -186,8 +186,7 @@ double merge_radius(const TrajectoryOptions& options) {
   return options.corners == TrajectoryCorners::generalizer ? 1.5 : 2.5;
 }
 
-model::Graph import_trajectory(const drives::Drive& truth, const TrajectoryOptions& options,
-                                   TrajectoryReport* report) {
+TrajectoryImport import_trajectory(const drives::Drive& truth, const TrajectoryOptions& options) {
   check_options(options);
   const std::vector<PathPoint> path = detail::resample(truth, options.step_m);
   const std::vector<detail::Leg> legs = options.corners == TrajectoryCorners::generalizer
@@ -220,7 +219,8 @@ model::Graph import_trajectory(const drives::Drive& truth, const TrajectoryOptio
     throw InputError(truth.source, "the drive does not move far enough for a corridor of " +
                                        std::to_string(options.min_length_m) + " m");
 
-  model::Graph graph;
+  TrajectoryImport result;
+  model::Graph& graph = result.graph;
   graph.name = options.graph_name.empty() ? file_name_of(truth.source) : options.graph_name;
   std::map<std::size_t, std::string> ids;  // node of `largest` -> id, in creation (first visit) order
   for (const Chain& chain : chains) ids[chain.nodes.front()], ids[chain.nodes.back()];
@@ -251,18 +251,17 @@ model::Graph import_trajectory(const drives::Drive& truth, const TrajectoryOptio
   const std::string label = options.source_label.empty() ? file_name_of(truth.source) : options.source_label;
   attach_samples(graph, path, truth, options, label, measured);
 
-  if (report) {
-    report->samples = truth.samples.size();
-    report->resampled = path.size();
-    report->legs = legs.size();
-    report->corners = legs.empty() ? 0 : legs.size() - 1;
-    report->nodes = graph.nodes.size();
-    report->corridors = graph.corridors.size();
-    report->dropped_nodes = dropped;
-    report->measured_widths = measured;
-    report->total_length_m = model::total_length(graph);
-  }
-  return graph;
+  TrajectoryReport& report = result.report;
+  report.samples = truth.samples.size();
+  report.resampled = path.size();
+  report.legs = legs.size();
+  report.corners = legs.empty() ? 0 : legs.size() - 1;
+  report.nodes = graph.nodes.size();
+  report.corridors = graph.corridors.size();
+  report.dropped_nodes = dropped;
+  report.measured_widths = measured;
+  report.total_length_m = model::total_length(graph);
+  return result;
 }
 
 }  // namespace routegraph::importers

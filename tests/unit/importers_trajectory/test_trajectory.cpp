@@ -90,8 +90,7 @@ void expect_clean(const model::Graph& graph, bool crossings_allowed = false) {
 
 TEST(GraphFromTrajectory, LDrivenThereAndBackIsThreeNodesTwoCorridors) {
   const auto drive = drive_along({{0, 0}, {20, 0}, {20, 15}, {20, 0}, {0, 0}});
-  importers::TrajectoryReport report;
-  const model::Graph graph = importers::import_trajectory(drive, simplify(), &report);
+  const auto [graph, report] = importers::import_trajectory(drive, simplify());
   EXPECT_EQ(graph.nodes.size(), 3u);
   ASSERT_EQ(graph.corridors.size(), 2u);
   EXPECT_EQ(report.legs, 4u);
@@ -108,7 +107,7 @@ TEST(GraphFromTrajectory, LDrivenThereAndBackIsThreeNodesTwoCorridors) {
 
 TEST(GraphFromTrajectory, LoopAroundABlockDrivenTwiceIsFourNodesFourCorridors) {
   std::vector<Vec2> loop{{0, 0}, {30, 0}, {30, 20}, {0, 20}, {0, 0}, {30, 0}, {30, 20}, {0, 20}, {0, 0}};
-  const model::Graph graph = importers::import_trajectory(drive_along(loop), simplify());
+  const model::Graph graph = importers::import_trajectory(drive_along(loop), simplify()).graph;
   EXPECT_EQ(graph.nodes.size(), 4u);
   EXPECT_EQ(graph.corridors.size(), 4u);
   for (const model::Node& n : graph.nodes) EXPECT_EQ(degree(graph, n.id), 2u) << n.id;
@@ -118,7 +117,7 @@ TEST(GraphFromTrajectory, LoopAroundABlockDrivenTwiceIsFourNodesFourCorridors) {
 TEST(GraphFromTrajectory, TurnInTheMiddleOfAnEarlierCorridorSplitsIt) {
   // Straight along y = 0 first; later back to the middle and off to the south.
   const auto drive = drive_along({{0, 0}, {40, 0}, {20, 0}, {20, -15}});
-  const model::Graph graph = importers::import_trajectory(drive, simplify());
+  const model::Graph graph = importers::import_trajectory(drive, simplify()).graph;
   EXPECT_EQ(graph.nodes.size(), 4u);
   EXPECT_EQ(graph.corridors.size(), 3u);
   const auto [middle, off] = nearest_node(graph, {20, 0});
@@ -131,7 +130,7 @@ TEST(GraphFromTrajectory, TurnInTheMiddleOfAnEarlierCorridorSplitsIt) {
 
 TEST(GraphFromTrajectory, StraightAcrossAnEarlierCorridorMakesACrossing) {
   const auto drive = drive_along({{0, 0}, {40, 0}, {40, 20}, {20, 20}, {20, -20}});
-  const model::Graph graph = importers::import_trajectory(drive, simplify());
+  const model::Graph graph = importers::import_trajectory(drive, simplify()).graph;
   const auto [crossing, off] = nearest_node(graph, {20, 0});
   EXPECT_LT(off, 0.5);
   EXPECT_EQ(degree(graph, crossing->id), 4u);
@@ -143,7 +142,7 @@ TEST(GraphFromTrajectory, StraightAcrossAnEarlierCorridorMakesACrossing) {
 TEST(GraphFromTrajectory, NoisyPosesGiveTheSameBlock) {
   std::vector<Vec2> loop{{0, 0}, {30, 0}, {30, 20}, {0, 20}, {0, 0}, {30, 0}, {30, 20}, {0, 20}, {0, 0}};
   for (unsigned seed = 1; seed <= 5; ++seed) {
-    const model::Graph graph = importers::import_trajectory(drive_along(loop, {0.15, 1.0, 1.0, seed}), simplify());
+    const model::Graph graph = importers::import_trajectory(drive_along(loop, {0.15, 1.0, 1.0, seed}), simplify()).graph;
     EXPECT_EQ(graph.nodes.size(), 4u) << "seed " << seed;
     EXPECT_EQ(graph.corridors.size(), 4u) << "seed " << seed;
     // Nodes stay where they were first seen (no averaging): within the merge radius.
@@ -161,7 +160,7 @@ TEST(GraphFromTrajectory, GentleBendsAreGeometryNotNodes) {
   importers::TrajectoryOptions options = simplify();
   options.max_leg_deviation_m = 0.5;  // keep the bend as a vertex of the path
   options.simplify_tolerance_m = 0.3;
-  const model::Graph graph = importers::import_trajectory(drive, options);
+  const model::Graph graph = importers::import_trajectory(drive, options).graph;
   ASSERT_EQ(graph.corridors.size(), 1u);
   EXPECT_EQ(graph.nodes.size(), 2u);
   EXPECT_EQ(graph.corridors[0].geometry.size(), 3u);
@@ -171,7 +170,7 @@ TEST(GraphFromTrajectory, GentleBendsAreGeometryNotNodes) {
 TEST(GraphFromTrajectory, ShortDeadEndsAreDropped) {
   // A 1.5 m dip into a door on the way: no stub corridor, one straight corridor.
   const auto drive = drive_along({{0, 0}, {15, 0}, {15, 1.5}, {15, 0}, {30, 0}});
-  const model::Graph graph = importers::import_trajectory(drive, simplify());
+  const model::Graph graph = importers::import_trajectory(drive, simplify()).graph;
   for (const model::Corridor& c : graph.corridors) EXPECT_GE(model::corridor_length(graph, c), 3.0) << c.id;
   EXPECT_LE(graph.nodes.size(), 3u);
   expect_clean(graph);
@@ -179,18 +178,17 @@ TEST(GraphFromTrajectory, ShortDeadEndsAreDropped) {
 
 TEST(GraphFromTrajectory, WidthsFromSideRangesElseTheDefault) {
   const std::vector<Vec2> l{{0, 0}, {20, 0}, {20, 15}};
-  const model::Graph measured = importers::import_trajectory(drive_along(l, {0.0, 0.7, 1.1, 1}), simplify());
+  const model::Graph measured = importers::import_trajectory(drive_along(l, {0.0, 0.7, 1.1, 1}), simplify()).graph;
   for (const model::Corridor& c : measured.corridors) EXPECT_NEAR(*c.width, 1.8, 1e-9) << c.id;
 
   importers::TrajectoryOptions options = simplify();
   options.default_width_m = 2.4;
-  importers::TrajectoryReport report;
-  const model::Graph blind = importers::import_trajectory(drive_along(l, {0.0, 0.0, 0.0, 1}), options, &report);
+  const auto [blind, report] = importers::import_trajectory(drive_along(l, {0.0, 0.0, 0.0, 1}), options);
   for (const model::Corridor& c : blind.corridors) EXPECT_DOUBLE_EQ(*c.width, 2.4) << c.id;
   EXPECT_EQ(report.measured_widths, 0u);
 
   // Sums above max_side_sum_m (a hall) are not corridor widths.
-  const model::Graph hall = importers::import_trajectory(drive_along(l, {0.0, 5.0, 5.0, 1}), options);
+  const model::Graph hall = importers::import_trajectory(drive_along(l, {0.0, 5.0, 5.0, 1}), options).graph;
   for (const model::Corridor& c : hall.corridors) EXPECT_DOUBLE_EQ(*c.width, 2.4) << c.id;
 }
 
@@ -198,7 +196,7 @@ TEST(GraphFromTrajectory, ProvenanceNamesTheLogAndSampleRanges) {
   const auto drive = drive_along({{0, 0}, {20, 0}, {20, 15}, {20, 0}, {0, 0}});
   importers::TrajectoryOptions options = simplify();
   options.source_label = "test-log";
-  const model::Graph graph = importers::import_trajectory(drive, options);
+  const model::Graph graph = importers::import_trajectory(drive, options).graph;
   const std::regex form(R"(test-log:samples:(\d+)-(\d+))");
   const auto [start, off] = nearest_node(graph, {0, 0});
   for (const model::Corridor& c : graph.corridors) {
@@ -235,8 +233,7 @@ TEST(GraphFromTrajectory, RefusesBadOptionsAndDrivesThatDoNotMove) {
 
 TEST(GeneralizerCorners, LDrivenThereAndBackIsThreeNodesTwoCorridors) {
   const auto drive = drive_along({{0, 0}, {20, 0}, {20, 15}, {20, 0}, {0, 0}});
-  importers::TrajectoryReport report;
-  const model::Graph graph = importers::import_trajectory(drive, {}, &report);
+  const auto [graph, report] = importers::import_trajectory(drive, {});
   EXPECT_EQ(graph.nodes.size(), 3u);
   ASSERT_EQ(graph.corridors.size(), 2u);
   EXPECT_EQ(report.corners, 3u);  // the last one is the generalizer's volatile corner at the end
@@ -250,7 +247,7 @@ TEST(GeneralizerCorners, NoisyLoopDrivenTwiceIsFourNodesAtTheMeansOfItsCorners) 
   for (unsigned seed = 1; seed <= 5; ++seed) {
     // 8 cm of jitter on every pose: more makes the generalizer see swerves as corners, as it
     // would on the robot.
-    const model::Graph graph = importers::import_trajectory(drive_along(loop, {0.08, 1.0, 1.0, seed}));
+    const model::Graph graph = importers::import_trajectory(drive_along(loop, {0.08, 1.0, 1.0, seed})).graph;
     EXPECT_EQ(graph.nodes.size(), 4u) << "seed " << seed;
     EXPECT_EQ(graph.corridors.size(), 4u) << "seed " << seed;
     // Means of two or three passes: closer to the true corners than one noisy pass would be.
@@ -262,7 +259,7 @@ TEST(GeneralizerCorners, NoisyLoopDrivenTwiceIsFourNodesAtTheMeansOfItsCorners) 
 
 TEST(GeneralizerCorners, EveryCornerTheLocalizerDetectsIsANode) {
   const auto drive = drive_along({{0, 0}, {25, 0}, {25, 12}, {10, 12}, {10, 30}, {-5, 30}}, {0.05, 1.0, 1.0, 3});
-  const model::Graph graph = importers::import_trajectory(drive);
+  const model::Graph graph = importers::import_trajectory(drive).graph;
   corners::RouteGeneralizer generalizer;
   for (const drives::Sample& s : drive.samples) generalizer.add(s);
   auto corners = generalizer.corners();
@@ -279,7 +276,7 @@ TEST(GeneralizerCorners, LegsAreKeptAsDrivenWithoutTJunctionSplits) {
   // Straight along y = 0, back to the middle and off to the south: the first leg stays one
   // 40 m corridor (as driven), the middle is a node of the later legs only.
   const auto drive = drive_along({{0, 0}, {40, 0}, {20, 0}, {20, -15}});
-  const model::Graph graph = importers::import_trajectory(drive);
+  const model::Graph graph = importers::import_trajectory(drive).graph;
   EXPECT_EQ(graph.nodes.size(), 4u);
   ASSERT_EQ(graph.corridors.size(), 3u);
   const auto [middle, off] = nearest_node(graph, {20, 0});
@@ -289,7 +286,7 @@ TEST(GeneralizerCorners, LegsAreKeptAsDrivenWithoutTJunctionSplits) {
 
 TEST(GeneralizerCorners, ShortDeadEndsAreDroppedAndStillDrivesThatDoNotMoveRefused) {
   const auto drive = drive_along({{0, 0}, {15, 0}, {15, 1.5}, {15, 0}, {30, 0}});
-  const model::Graph graph = importers::import_trajectory(drive);
+  const model::Graph graph = importers::import_trajectory(drive).graph;
   for (const model::Corridor& c : graph.corridors) EXPECT_GE(model::corridor_length(graph, c), 3.0) << c.id;
   EXPECT_THROW(importers::import_trajectory(drive_along({{0, 0}, {1.5, 0}})), InputError);
   importers::TrajectoryOptions bad;
@@ -305,8 +302,7 @@ class RealLog : public ::testing::TestWithParam<const char*> {};
 
 void expect_plausible_building(const drives::Drive& drive, const importers::TrajectoryOptions& options,
                                double min_length) {
-  importers::TrajectoryReport report;
-  const model::Graph graph = importers::import_trajectory(drive, options, &report);
+  const auto [graph, report] = importers::import_trajectory(drive, options);
   EXPECT_GE(graph.nodes.size(), 8u);
   EXPECT_GT(report.measured_widths, graph.corridors.size() / 3);  // the logs have side readings
   // Most of what was driven is in the graph (repeated passes count once).

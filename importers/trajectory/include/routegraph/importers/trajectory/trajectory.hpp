@@ -99,7 +99,7 @@ struct TrajectoryReport {
 
 /// Builds a route graph from a drive's (x, y) poses (theta is not used: the direction of
 /// motion is). Nodes are "n1", "n2", ... and corridors "<from>-<to>", all two-way, with a
-/// width, straight or with bend geometry. If `report` is given it is filled in.
+/// width, straight or with bend geometry; with the report of what was done.
 /// Node positions are points of the path (where the node was first seen), so a junction lies
 /// within merge_radius_m of the true crossing.
 /// Throws ContractError if an option is out of range (lengths and widths finite and > 0,
@@ -109,7 +109,12 @@ struct TrajectoryReport {
 /// The merge radius in effect: options.merge_radius_m, else the corner finder's default.
 double merge_radius(const TrajectoryOptions& options);
 
-model::Graph import_trajectory(const drives::Drive& truth, const TrajectoryOptions& options = {},
-                                   TrajectoryReport* report = nullptr);
+/// What import_trajectory made.
+struct TrajectoryImport {
+  model::Graph graph;
+  TrajectoryReport report;
+};
+
+TrajectoryImport import_trajectory(const drives::Drive& truth, const TrajectoryOptions& options = {});
 
 }  // namespace routegraph::importers
