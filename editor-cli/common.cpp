@@ -62,7 +62,7 @@ void add_edit_arguments(CLI::App& app, OutputTarget& target) {
   app.add_flag("--force", target.force, "write even if the edited graph has error-level validation issues");
 }
 
-model::Graph load_graph(const std::string& path) { return io::read_graph(path); }
+model::Graph load_graph(const std::filesystem::path& path) { return io::read_graph(path); }
 
 int save_edited(const model::Graph& graph, const OutputTarget& target, const Context& context,
                 const std::string& summary, io::OutputSet* outputs) {

@@ -3,6 +3,7 @@
 // saving graphs (with the validation gate for edits), quiet handling, number parsing, JSON and
 // issue printing. Command files in commands/ only hold their own options and work.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -70,7 +71,7 @@ void add_edit_arguments(CLI::App& app, OutputTarget& target);
 
 // --- graphs ---------------------------------------------------------------------------------
 /// Reads a graph (format by extension). Throws InputError for unreadable or malformed files.
-model::Graph load_graph(const std::string& path);
+model::Graph load_graph(const std::filesystem::path& path);
 
 /// Validates the edited graph and writes it atomically to the target. Error-level issues are
 /// printed (even when quiet); without --force they stop the write: the file stays untouched and

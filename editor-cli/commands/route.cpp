@@ -80,19 +80,19 @@ routing::RouteOptions RouteArguments::options() const {
   return options;
 }
 
-routing::Place parse_place(const routing::Planner& planner, const std::string& graph_path, const std::string& text) {
+routing::Place parse_place(const routing::Planner& planner, const std::filesystem::path& graph_path, const std::string& text) {
   const model::Topology& topology = planner.topology();
   if (const auto node = topology.find_node(text)) return routing::Place::at_node(*node);
   const std::vector<std::string> parts = split_commas(text);
   if (parts.size() == 2) {
     const model::Vec2 p = parse_xy(text, "place");
     const auto snapped = planner.snap(p);
-    if (!snapped) throw InputError(graph_path, std::nullopt, text, "no corridor to snap this point to");
+    if (!snapped) throw InputError(graph_path.string(), std::nullopt, text, "no corridor to snap this point to");
     routing::Place place = routing::Place::on_corridor(snapped->corridor, snapped->offset);
     place.point = *snapped;
     return place;
   }
-  throw InputError(graph_path, std::nullopt, text, "no node has this id (give a node id or X,Y in metres)");
+  throw InputError(graph_path.string(), std::nullopt, text, "no node has this id (give a node id or X,Y in metres)");
 }
 
 Json place_json(const routing::Planner& planner, const routing::Place& place) {

@@ -1,5 +1,6 @@
 #pragma once
 // Shared by `route` and `assist`: places from the command line, and a route as text and JSON.
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,7 @@ struct RouteArguments {
 
 /// NODE id or "X,Y" (metres, snapped to the nearest usable corridor). Throws InputError naming
 /// the graph and the id for an unknown node (exit 1), or if no corridor can be snapped to.
-routing::Place parse_place(const routing::Planner& planner, const std::string& graph_path, const std::string& text);
+routing::Place parse_place(const routing::Planner& planner, const std::filesystem::path& graph_path, const std::string& text);
 /// {"node": id} or {"x", "y", "corridor", "offset_m", "snap_distance_m"}.
 Json place_json(const routing::Planner& planner, const routing::Place& place);
 /// Keys: length_m, cost, nodes, corridors [{id, corridor, from, to, length_m, turn_deg,

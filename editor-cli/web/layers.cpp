@@ -11,26 +11,26 @@
 namespace routegraph::cli::web {
 namespace {
 
-std::string lower_extension(const std::string& path) {
-  std::string extension = std::filesystem::path(path).extension().string();
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string extension = path.extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return extension;
 }
 
 std::optional<model::Vec2> point_at(const std::vector<std::string>& fields, std::optional<std::size_t> x,
-                                    std::optional<std::size_t> y, const std::string& path, int line) {
+                                    std::optional<std::size_t> y, const std::filesystem::path& path, int line) {
   if (!x || !y) return std::nullopt;
   if (*x >= fields.size() || *y >= fields.size() || fields[*x].empty() || fields[*y].empty()) return std::nullopt;
   try {
     return model::Vec2(parse_number(fields[*x], "x"), parse_number(fields[*y], "y"));
   } catch (const UsageError& e) {
-    throw InputError(path, line, "", e.what());
+    throw InputError(path.string(), line, "", e.what());
   }
 }
 
 }  // namespace
 
-Backdrop occupancy_backdrop(const std::string& yaml_path) {
+Backdrop occupancy_backdrop(const std::filesystem::path& yaml_path) {
   const importers::OccupancyMap map = importers::read_occupancy_map(yaml_path);
   Backdrop backdrop;
   backdrop.description = Json{{"kind", "occupancy"},
@@ -39,13 +39,13 @@ Backdrop occupancy_backdrop(const std::string& yaml_path) {
                               {"resolution", map.resolution_m},
                               {"origin", {map.origin.x(), map.origin.y()}},
                               {"yaw", map.origin_yaw_rad},
-                              {"source", yaml_path}};
+                              {"source", yaml_path.string()}};
   backdrop.bytes.reserve(map.cells.size());
   for (const importers::Cell cell : map.cells) backdrop.bytes.push_back(static_cast<char>(cell));
   return backdrop;
 }
 
-Backdrop image_backdrop(const std::string& image_path, const model::Vec2& lower_left, const model::Vec2& upper_right) {
+Backdrop image_backdrop(const std::filesystem::path& image_path, const model::Vec2& lower_left, const model::Vec2& upper_right) {
   static const std::pair<const char*, const char*> kTypes[] = {
       {".png", "image/png"}, {".jpg", "image/jpeg"}, {".jpeg", "image/jpeg"},
       {".gif", "image/gif"}, {".webp", "image/webp"}, {".svg", "image/svg+xml"}};
@@ -54,21 +54,21 @@ Backdrop image_backdrop(const std::string& image_path, const model::Vec2& lower_
   bool known = false;
   for (const auto& [ext, type] : kTypes)
     if (extension == ext) backdrop.content_type = type, known = true;
-  if (!known) throw UsageError("--background: " + image_path + " is not a .png, .jpg, .gif, .webp or .svg image");
+  if (!known) throw UsageError("--background: " + image_path.string() + " is not a .png, .jpg, .gif, .webp or .svg image");
   if (!(upper_right.x() > lower_left.x()) || !(upper_right.y() > lower_left.y()))
     throw UsageError("--extent: X1 must exceed X0 and Y1 must exceed Y0");
   backdrop.bytes = io::read_file(image_path);
   backdrop.description = Json{{"kind", "image"},
                               {"extent", {lower_left.x(), lower_left.y(), upper_right.x(), upper_right.y()}},
                               {"type", backdrop.content_type},
-                              {"source", image_path}};
+                              {"source", image_path.string()}};
   return backdrop;
 }
 
-Json read_trace(const std::string& csv_path) {
+Json read_trace(const std::filesystem::path& csv_path) {
   std::istringstream in(io::read_file(csv_path));
   std::string line;
-  if (!std::getline(in, line)) throw InputError(csv_path, 1, "", "empty trace: expected a header line");
+  if (!std::getline(in, line)) throw InputError(csv_path.string(), 1, "", "empty trace: expected a header line");
   std::map<std::string, std::size_t> column;
   {
     const auto names = split_commas(line);
@@ -79,7 +79,7 @@ Json read_trace(const std::string& csv_path) {
     return found == column.end() ? std::nullopt : std::optional<std::size_t>(found->second);
   };
   const auto t = index("t");
-  if (!t) throw InputError(csv_path, 1, "", "the header has no column 't' (expected t,x,y,... as `localize` writes)");
+  if (!t) throw InputError(csv_path.string(), 1, "", "the header has no column 't' (expected t,x,y,... as `localize` writes)");
   const auto ex = index("x") ? index("x") : index("estimate_x");
   const auto ey = index("y") ? index("y") : index("estimate_y");
   const auto tx = index("truth_x"), ty = index("truth_y");
@@ -89,17 +89,17 @@ Json read_trace(const std::string& csv_path) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     const auto fields = split_commas(line);
-    if (*t >= fields.size()) throw InputError(csv_path, number, "", "missing the t field");
+    if (*t >= fields.size()) throw InputError(csv_path.string(), number, "", "missing the t field");
     try {
       times.push_back(parse_number(fields[*t], "t"));
     } catch (const UsageError& e) {
-      throw InputError(csv_path, number, "", e.what());
+      throw InputError(csv_path.string(), number, "", e.what());
     }
     const auto to_json = [](const std::optional<model::Vec2>& p) { return p ? Json{p->x(), p->y()} : Json(); };
     estimate.push_back(to_json(point_at(fields, ex, ey, csv_path, number)));
     if (tx && ty) truth.push_back(to_json(point_at(fields, tx, ty, csv_path, number)));
   }
-  return Json{{"t", times}, {"estimate", estimate}, {"truth", tx && ty ? truth : Json()}, {"source", csv_path}};
+  return Json{{"t", times}, {"estimate", estimate}, {"truth", tx && ty ? truth : Json()}, {"source", csv_path.string()}};
 }
 
 Json localizability_json(const model::Graph& graph) {

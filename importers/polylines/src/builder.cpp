@@ -136,12 +136,7 @@ model::Graph staged_graph(const WorkGraph& work, const detail::StringTable& stri
     out.width = c.attributes.width;
     if (c.attributes.name) out.name = strings.text(c.attributes.name);
     for (std::uint32_t l : c.lines) out.provenance.push_back(std::to_string(l));
-    if (!c.shape.empty()) {
-      out.geometry.push_back(work.nodes[c.from].position);
-      out.geometry.insert(out.geometry.end(), c.shape.begin(), c.shape.end());
-      out.geometry.push_back(work.nodes[c.to].position);
-      if (reverse) std::reverse(out.geometry.begin(), out.geometry.end());
-    }
+    if (!c.shape.empty()) out.geometry = detail::polyline_of(work, c, reverse);
     graph.corridors.push_back(std::move(out));
   }
   return graph;

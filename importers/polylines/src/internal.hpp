@@ -4,6 +4,7 @@
 //   snaps) -> chains and straight corridors in a WorkGraph (chains.cpp) -> model::Graph
 //   (builder.cpp) -> the clean-up stages of stages.hpp (stages.cpp, each running one pass of
 //   cleanup.cpp on a WorkGraph made from the graph) -> the output model::Graph (builder.cpp).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -101,6 +102,15 @@ struct WorkGraph {
 /// end), for split_at_crossings.
 WorkGraph build_corridors(const std::vector<CleanLine>& lines, const Noded& noded, const BuildOptions& options,
                           std::size_t& bends, bool& crossings_left);
+
+/// A corridor's polyline: its from node, its shape, its to node; reversed if asked.
+inline std::vector<Vec2> polyline_of(const WorkGraph& graph, const WorkCorridor& corridor, bool reverse) {
+  std::vector<Vec2> polyline{graph.nodes[corridor.from].position};
+  polyline.insert(polyline.end(), corridor.shape.begin(), corridor.shape.end());
+  polyline.push_back(graph.nodes[corridor.to].position);
+  if (reverse) std::reverse(polyline.begin(), polyline.end());
+  return polyline;
+}
 
 /// Sorted union of two sorted unique index lists.
 std::vector<std::uint32_t> merge_lines(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b);

@@ -137,12 +137,8 @@ model::Graph from_work(const model::Graph& input, const Working& w, bool keep_me
       for (const std::string& p : input.corridors[l].provenance)
         if (std::find(out.provenance.begin(), out.provenance.end(), p) == out.provenance.end()) out.provenance.push_back(p);
     }
-    if ((unchanged && had_geometry) || (!unchanged && keep_merged_geometry && !c.shape.empty())) {
-      out.geometry.push_back(work.nodes[c.from].position);
-      out.geometry.insert(out.geometry.end(), c.shape.begin(), c.shape.end());
-      out.geometry.push_back(work.nodes[c.to].position);
-      if (reverse) std::reverse(out.geometry.begin(), out.geometry.end());
-    }
+    if ((unchanged && had_geometry) || (!unchanged && keep_merged_geometry && !c.shape.empty()))
+      out.geometry = detail::polyline_of(work, c, reverse);
     graph.corridors.push_back(std::move(out));
   }
   return graph;
