@@ -93,8 +93,14 @@ model::Graph from_work(const model::Graph& input, const Working& w, bool keep_me
   std::vector<char> used(work.nodes.size(), 0);
   for (const WorkCorridor& c : work.corridors)
     if (c.alive) used[c.from] = used[c.to] = 1;
+  // The ids taken, made when a stage made its first node or piece (most stages make none).
   std::unordered_set<std::string> node_ids;
-  for (const model::Node& node : input.nodes) node_ids.insert(node.id);
+  const auto taken_node_ids = [&]() -> std::unordered_set<std::string>& {
+    if (node_ids.empty())
+      for (const model::Node& node : input.nodes) node_ids.insert(node.id);
+    return node_ids;
+  };
+  graph.nodes.reserve(input.nodes.size());
   std::size_t next_node = input.nodes.size() + 1;
   std::vector<std::string> id(work.nodes.size());
   for (std::uint32_t n = 0; n < work.nodes.size(); ++n) {
@@ -103,15 +109,20 @@ model::Graph from_work(const model::Graph& input, const Working& w, bool keep_me
     if (!node.alive || (!used[n] && !was_isolated)) continue;
     model::Node out;
     if (n < input.nodes.size()) out = input.nodes[n];
-    else out.id = fresh_id("n", node_ids, next_node);
+    else out.id = fresh_id("n", taken_node_ids(), next_node);
     out.position = node.position;
     out.level = node.level ? std::optional<std::string>(w.strings.text(node.level)) : std::nullopt;
     id[n] = out.id;
     graph.nodes.push_back(std::move(out));
   }
   std::unordered_set<std::string> corridor_ids;  // every input id, and the pieces' ids made
-  for (const model::Corridor& corridor : input.corridors) corridor_ids.insert(corridor.id);
-  std::unordered_map<std::uint32_t, std::size_t> pieces;  // input corridor -> pieces written
+  const auto taken_corridor_ids = [&]() -> std::unordered_set<std::string>& {
+    if (corridor_ids.empty())
+      for (const model::Corridor& corridor : input.corridors) corridor_ids.insert(corridor.id);
+    return corridor_ids;
+  };
+  graph.corridors.reserve(input.corridors.size());
+  std::vector<std::size_t> pieces(input.corridors.size(), 0);  // input corridor -> pieces written
   for (const WorkCorridor& c : work.corridors) {
     if (!c.alive) continue;
     const model::Corridor& base = input.corridors[c.lines.front()];
@@ -119,7 +130,7 @@ model::Graph from_work(const model::Graph& input, const Working& w, bool keep_me
     // The first piece keeps the id; later pieces of a split corridor are "<id>-2", ...
     std::size_t& pieces_so_far = pieces[c.lines.front()];
     out.id = pieces_so_far++ == 0 ? base.id : base.id + "-" + std::to_string(pieces_so_far);
-    for (std::size_t k = pieces_so_far + 1; pieces_so_far > 1 && !corridor_ids.insert(out.id).second; ++k)
+    for (std::size_t k = pieces_so_far + 1; pieces_so_far > 1 && !taken_corridor_ids().insert(out.id).second; ++k)
       out.id = base.id + "-" + std::to_string(k);
     const bool reverse = !c.attributes.forward;  // one-way against the stored direction
     const std::uint32_t from = reverse ? c.to : c.from, to = reverse ? c.from : c.to;
