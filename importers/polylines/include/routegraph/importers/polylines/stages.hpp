@@ -4,9 +4,10 @@
 // model::Graph, each with its options struct, so that any importer, bench or program can run
 // them on any graph, and a pipeline is a plain list of stages, the same for every input kind.
 //
-// Each stage takes a graph and returns the cleaned graph; the input is not changed. The passes
-// are the very ones build_graph runs (importers/polylines/src/cleanup.cpp): a stage converts
-// the graph to the builder's working graph, runs the pass and converts back.
+// Each stage takes a graph and returns the cleaned graph; the input is not changed. build_graph
+// runs its clean-up through these functions (cleanup_pipeline): one route. A stage converts the
+// graph to the builder's working graph, runs one pass of importers/polylines/src/cleanup.cpp
+// and converts back.
 //
 // What a stage keeps: graph name, origin, levels; node ids, names and levels; corridor ids,
 // names, widths, provenance (united when corridors merge), one-way direction (a corridor
@@ -15,8 +16,9 @@
 // "n<k>" with the lowest k not taken; pieces of a split corridor are "<id>", "<id>-2", ...
 // Corridors with a vertical link (lift, stairs, ...) or a measured_length are fixed: never
 // dissolved into another or split, and they cross nothing (they may still be dropped with
-// their component or as a fragment, and merge_duplicate_corridors merges them like any). Nodes that a stage leaves without corridors are removed; nodes that had none
-// before stay (except in keep_largest_component).
+// their component or as a fragment, and merge_duplicate_corridors merges them like any).
+// Nodes that a stage leaves without corridors are removed; nodes that had none before stay
+// (except in keep_largest_component).
 //
 // Frame: metres of the graph's local frame; angles in degrees. Every stage throws
 // ContractError for options out of range and for a corridor that refers to a missing node.
@@ -80,14 +82,12 @@ struct StraightenOptions {
   /// neighbours...
   double bend_threshold_deg = 20.0;
   /// Metres, >= 0: ... if every point of the two corridors' polylines stays this close to the
-  /// straight corridor...
+  /// straight corridor.
   double tolerance_m = 1.0;
   /// false: a merged corridor is straight (no geometry); true: its geometry is the polyline
   /// through the dissolved nodes (so that a later straighten still checks the original points).
   bool keep_geometry = false;
 };
-// ... and the straight corridor crosses no corridor that the two did not cross (a node is
-// never dissolved into a crossing without a node).
 
 /// Junction clusters closer than the tolerance become one node (OSMnx consolidate_intersections
 /// with the same tolerance); corridors that then cross get a node (as node_crossings).
