@@ -164,6 +164,34 @@ TEST(Stages, AOneWayCorridorKeepsItsDrivingDirection) {
   EXPECT_EQ(out.corridors[0].to, "a");
 }
 
+TEST(Stages, HintsKeepABridgeApartAndACornerStanding) {
+  // A bridge ab (layer 1) over the road cd: no crossing node with the hint, one without.
+  const model::Graph crossing = make_graph({{"a", 0, 0}, {"b", 10, 0}, {"c", 5, -5}, {"d", 5, 5}}, {{"ab", "a", "b"}, {"cd", "c", "d"}});
+  StageHints bridge;
+  bridge.plane = [](const model::Corridor& c) { return StageHints::Plane{std::nullopt, c.id == "ab" ? 1 : 0}; };
+  EXPECT_EQ(node_crossings(crossing, bridge).nodes.size(), 4u);
+  EXPECT_EQ(node_crossings(crossing).nodes.size(), 5u);
+  // A straight node stays if it is a corner; on different layers two corridors never merge.
+  const model::Graph line = make_graph({{"a", 0, 0}, {"b", 10, 0}, {"c", 20, 0}}, {{"ab", "a", "b"}, {"bc", "b", "c"}});
+  StageHints corner;
+  corner.corner = [](const model::Node& n) { return n.id == "b"; };
+  EXPECT_EQ(straighten(line, {}, corner).corridors.size(), 2u);
+  EXPECT_EQ(straighten(line, {}, bridge).corridors.size(), 2u);
+  EXPECT_EQ(straighten(line).corridors.size(), 1u);
+}
+
+TEST(Stages, SnapToGridMergesNodesOnOneGridPoint) {
+  const model::Graph input = make_graph({{"a", 0, 0}, {"b", 10.0002, 0}, {"b2", 10.0004, 0.0001}, {"c", 20, 0}},
+                                        {{"ab", "a", "b"}, {"b2c", "b2", "c"}});
+  const model::Graph out = snap_to_grid(input);
+  ASSERT_EQ(out.nodes.size(), 3u);
+  EXPECT_EQ(out.nodes[1].id, "b");
+  EXPECT_EQ(out.nodes[1].position, Vec2(10.0, 0.0));
+  EXPECT_EQ(corridor(out, "b2c")->from, "b");
+  EXPECT_EQ(snap_to_grid(input, {1.0}).nodes[1].position, Vec2(10.0, 0.0));
+  EXPECT_THROW(snap_to_grid(input, {0.0}), ContractError);
+}
+
 TEST(Stages, BadOptionsAndDanglingReferencesAreContractErrors) {
   const model::Graph input = make_graph({{"a", 0, 0}, {"b", 10, 0}}, {{"ab", "a", "b"}});
   EXPECT_THROW(drop_fragments(input, {-1.0}), ContractError);
@@ -177,11 +205,10 @@ TEST(Stages, BadOptionsAndDanglingReferencesAreContractErrors) {
 TEST(Stages, RunPipelineRecordsEveryStage) {
   const model::Graph input = make_graph({{"a", 0, 0}, {"b", 10, 0}, {"c", 50, 0}, {"d", 60, 0}, {"e", 70, 0}},
                                         {{"ab", "a", "b"}, {"cd", "c", "d"}, {"de", "d", "e"}});
-  std::vector<StageRecord> records;
   BuildOptions options;
-  const model::Graph out = run_pipeline(input, cleanup_pipeline(options), &records);
+  const auto [out, records] = run_pipeline(input, cleanup_pipeline(options));
   ASSERT_EQ(records.size(), 4u);
-  EXPECT_EQ(records[0].name, "consolidate_junctions");
+  EXPECT_EQ(records[0].name, "snap_to_grid");  // consolidate_junctions only with a tolerance
   EXPECT_EQ(records[3].name, "keep_largest_component");
   EXPECT_EQ(records[1].corridors_after, 2u);  // c-d-e straightened into one
   EXPECT_EQ(records[3].nodes_after, 2u);      // a tie of two nodes each: the first component wins
@@ -189,7 +216,9 @@ TEST(Stages, RunPipelineRecordsEveryStage) {
   EXPECT_EQ(out.corridors[0].id, "ab");
   options.keep_largest_component = false;
   EXPECT_EQ(cleanup_pipeline(options).size(), 3u);
-  EXPECT_EQ(run_pipeline(input, {}).corridors.size(), 3u);
+  EXPECT_EQ(run_pipeline(input, {}).graph.corridors.size(), 3u);
+  options.consolidate_tolerance_m = 2.0;
+  EXPECT_EQ(cleanup_pipeline(options).front().name, "consolidate_junctions");
 }
 
 // build_graph's result is clean: its own clean-up stages change nothing in it.
@@ -198,8 +227,8 @@ TEST(Stages, CleanupPipelineLeavesABuildGraphResultUnchanged) {
   options.consolidate_tolerance_m = 3.0;
   const model::Graph built = build_graph({make_line("a", {{0, 0}, {30, 0}, {30, 20}}), make_line("b", {{10, -10}, {10, 10}}),
                                           make_line("c", {{29.6, 5}, {40, 5}}), make_line("d", {{100, 0}, {110, 0}})},
-                                         options);
-  const model::Graph again = run_pipeline(built, cleanup_pipeline(options));
+                                         options).graph;
+  const model::Graph again = run_pipeline(built, cleanup_pipeline(options)).graph;
   ASSERT_EQ(again.nodes.size(), built.nodes.size());
   ASSERT_EQ(again.corridors.size(), built.corridors.size());
   for (std::size_t i = 0; i < built.nodes.size(); ++i) {
