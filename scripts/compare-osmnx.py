@@ -157,10 +157,30 @@ def main():
     parser.add_argument("--keep-all-components", action="store_true")
     parser.add_argument("--osmnx-only", action="store_true",
                         help="one OSMnx run with --tags/--consolidate, for timing")
+    parser.add_argument("--time-json", action="store_true",
+                        help="with --osmnx-only: print one JSON line with the counts and the "
+                             "seconds of the imports and of the work alone (scripts/compare-peers.sh)")
     args = parser.parse_args()
     if not os.path.exists(args.osm):
         sys.exit(f"{args.osm}: no such file (run from the checkout root or pass --osm)")
 
+    if args.osmnx_only and args.time_json:
+        # Timed inside this process: the imports (osmnx and its stack) apart from the work (way
+        # selection, graph_from_xml, simplify, component, projection, consolidation, counts).
+        wall, cpu = time.perf_counter(), time.process_time()
+        import osmnx  # noqa: F401
+        import shapely.geometry  # noqa: F401
+        import resource
+        imports_wall, imports_cpu = time.perf_counter() - wall, time.process_time() - cpu
+        rss_imports = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+        wall, cpu = time.perf_counter(), time.process_time()
+        counts = osmnx_counts(args.osm, args.tags, args.consolidate, args.keep_all_components)
+        counts.update(imports_wall_s=round(imports_wall, 3), imports_cpu_s=round(imports_cpu, 3),
+                      work_wall_s=round(time.perf_counter() - wall, 3),
+                      work_cpu_s=round(time.process_time() - cpu, 3),
+                      rss_after_imports_mib=round(rss_imports, 1))
+        print(json.dumps(counts))
+        return
     if args.osmnx_only:
         start = time.monotonic()
         counts = osmnx_counts(args.osm, args.tags, args.consolidate, args.keep_all_components)

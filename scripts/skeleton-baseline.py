@@ -14,7 +14,10 @@ Usage, from the checkout root:
   /usr/bin/python3 scripts/skeleton-baseline.py ../shared/data/maps/gdc-2.yaml [--clean]
 --clean first removes free components under 1 m^2 and obstacle islands under 0.05 m^2
 (RouteGraph's defaults), so the counts compare with the importer's cleaning.
-Prints one JSON line: nodes, edges, skeleton pixels, edge length (m) and seconds per stage.
+Prints one JSON line: nodes, edges, skeleton pixels, edge length (m), seconds per stage, and
+work_wall_s / work_cpu_s: the work from reading the map to the pixel graph, timed inside the
+process (time.perf_counter, time.process_time) without Python's start-up and imports
+(imports_cpu_s), for scripts/compare-peers.sh.
 """
 
 import argparse
@@ -24,11 +27,13 @@ import os
 import time
 
 T0 = time.monotonic()
+T0_CPU = time.process_time()
 import numpy as np  # noqa: E402
 from scipy import ndimage  # noqa: E402
 from skimage import morphology  # noqa: E402
 
 T_IMPORTS = time.monotonic() - T0
+T_IMPORTS_CPU = time.process_time() - T0_CPU
 
 
 def read_yaml(path):
@@ -144,6 +149,7 @@ def main():
                         help="remove free speckle < 1 m^2 and obstacle islands < 0.05 m^2 first")
     args = parser.parse_args()
     times = {"imports": round(T_IMPORTS, 3)}
+    work_wall, work_cpu = time.perf_counter(), time.process_time()
     t = time.monotonic()
     free, resolution = free_cells(args.yaml)
     times["read"] = round(time.monotonic() - t, 3)
@@ -161,6 +167,10 @@ def main():
     result["free_cells"] = int(np.count_nonzero(free))
     result["seconds"] = times
     result["total_s"] = round(time.monotonic() - T0, 3)
+    # the work alone (reading the map to the pixel graph), timed inside this process
+    result["work_wall_s"] = round(time.perf_counter() - work_wall, 3)
+    result["work_cpu_s"] = round(time.process_time() - work_cpu, 3)
+    result["imports_cpu_s"] = round(T_IMPORTS_CPU, 3)
     print(json.dumps(result))
 
 
