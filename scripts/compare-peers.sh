@@ -23,11 +23,12 @@
 #   ROUNDS     default 3
 #   PAIRS      space-separated subset of: campus city maps (default all three)
 # Environment: PYTHON (default /usr/bin/python3: Debian's, with osmnx, numpy, scipy, skimage),
-# ROUTEGRAPH_SHARED_DATA (default ../shared/data beside the checkout).
+# ROUTEGRAPH_SHARED_DATA (default ../shared/data beside the checkout), COMPARE_PEERS_APPEND=1
+# (add to OUT_DIR/raw.tsv instead of starting it anew: more rounds of an interrupted run).
 # Output: OUT_DIR/raw.tsv, and a Markdown table on stdout (also OUT_DIR/table.md).
 set -euo pipefail
 if [[ $# -lt 2 ]]; then
-  sed -n '2,29p' "$0" >&2
+  sed -n '2,31p' "$0" >&2
   exit 2
 fi
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -43,7 +44,7 @@ for tool in "$rg" "$build/bench/osm_read_driver" /usr/bin/time "$py"; do
   [[ -x $tool ]] || { echo "error: $tool not found" >&2; exit 2; }
 done
 raw=$out/raw.tsv
-: > "$raw"
+[[ ${COMPARE_PEERS_APPEND:-0} == 1 ]] || : > "$raw"
 progress() { [[ -t 2 ]] && echo "compare-peers: $*" >&2 || true; }
 
 # run LABEL SIDE COMMAND...: one timed run; the peer's last stdout line is its JSON

@@ -21,7 +21,8 @@
 #   BUILD_DIR   holds editor-cli/routegraph, bench/grid_driver, bench/osm_read_driver
 #               (ninja -C BUILD_DIR routegraph grid_driver osm_read_driver)
 #   OUT_DIR     inputs, outputs and raw.tsv go here (about 1.5 GB at the largest size)
-#   RUNS        runs per command and size (default 3; the table gives medians)
+#   RUNS        runs per command and size (default 3; the table gives medians), or one number
+#               per size ("3 3 1": one run at the largest size)
 # Environment: SCALING_SIZES="0 1 2" picks size indices (0 = smallest); PYTHON (default
 # /usr/bin/python3, Debian's, with numpy).
 # Output: OUT_DIR/raw.tsv (one line per run: command, size index, N, wall, cpu, rss KiB, load
@@ -35,7 +36,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "$1" && pwd)
 mkdir -p "$2"
 out=$(cd "$2" && pwd)
-runs=${3:-3}
+runs_list=(${3:-3})
 py=${PYTHON:-/usr/bin/python3}
 rg=$build/editor-cli/routegraph
 for tool in "$rg" "$build/bench/grid_driver" "$build/bench/osm_read_driver" /usr/bin/time; do
@@ -59,6 +60,7 @@ measure() {
   local name=$1 s=$2 n=$3
   shift 3
   progress "$name, size $s (N = $n)"
+  local runs=${runs_list[$s]:-${runs_list[0]}}
   for ((r = 0; r < runs; r++)); do
     local load rc=0
     load=$(cut -d' ' -f1 /proc/loadavg)
@@ -83,7 +85,7 @@ for s in "${sizes[@]}"; do
   "$build/bench/osm_read_driver" streets "$d/streets.osm" "${osm_nodes[$s]}"
   "$py" "$root/scripts/make-scaling-inputs.py" lines "${osm_nodes[$s]}" "$d/lines.geojson" > /dev/null
   "$py" "$root/scripts/make-scaling-inputs.py" map "${map_side[$s]}" "$d/map.yaml" > /dev/null
-  "$rg" simulate "$d/grid.rgx" --random-walk 100 --seed 3 -o "$d/drive.log" --truth "$d/drive.truth.csv" > /dev/null
+  "$rg" simulate "$d/grid.rgx" --random-walk 30 --seed 3 -o "$d/drive.log" --truth "$d/drive.truth.csv" > /dev/null
   n=$(junctions "$d/grid.rgx")
   last="n$((k - 1))_$((k - 1))"
 
@@ -99,7 +101,7 @@ for s in "${sizes[@]}"; do
   measure "route (corner to corner)" "$s" "$n" "$rg" route "$d/grid.rgx" --from n0_0 --to "$last"
   measure "simulate (100 m walk)" "$s" "$n" "$rg" simulate "$d/grid.rgx" --random-walk 100 --seed 3 \
     -o "$d/sim.log" --truth "$d/sim.truth.csv"
-  measure "localize (100 m simulated drive)" "$s" "$n" "$rg" localize "$d/grid.rgx" "$d/drive.log" -o "$d/trace.csv"
+  measure "localize (30 m simulated drive)" "$s" "$n" "$rg" localize "$d/grid.rgx" "$d/drive.log" -o "$d/trace.csv"
 
   # imports: N = junctions of the result (the input grows with it)
   "$rg" import osm "$d/streets.osm" -o "$d/streets.rgx" > /dev/null

@@ -10,6 +10,7 @@
 
 #include "common.hpp"
 #include "routegraph/geo/local_frame.hpp"
+#include "routegraph/model/node_lookup.hpp"
 
 namespace routegraph::interop::detail {
 namespace {
@@ -159,6 +160,7 @@ std::string write_graphml(const model::Graph& graph, const GraphmlOptions& optio
     out << "    </node>\n";
   }
   std::size_t id = 0;
+  const model::NodeLookup lookup(graph);
   for (const DirectedEdge& e : directed_edges(graph, indexed)) {
     const model::Corridor& corridor = graph.corridors[e.corridor];
     std::vector<model::Vec2> line;
@@ -167,7 +169,7 @@ std::string write_graphml(const model::Graph& graph, const GraphmlOptions& optio
     out << "    <edge source=\"" << e.u << "\" target=\"" << e.v << "\" id=\"" << id++ << "\">\n"
         << data("edge", "osmid", std::to_string(e.corridor)) << data("edge", "routegraph_id", corridor.id)
         << data("edge", "oneway", corridor.oneway ? "True" : "False") << data("edge", "reversed", e.reversed ? "True" : "False")
-        << data("edge", "length", number_text(model::corridor_length(graph, corridor)));
+        << data("edge", "length", number_text(model::corridor_length(lookup, corridor)));
     if (corridor.width) out << data("edge", "width", number_text(*corridor.width));
     if (corridor.name) out << data("edge", "name", *corridor.name);
     if (corridor.vertical) {
@@ -196,11 +198,12 @@ std::string write_node_link(const model::Graph& graph) {
   }
   Json links = Json::array();
   std::size_t key = 0;  // unique, so that parallel corridors stay apart in the MultiDiGraph
+  const model::NodeLookup lookup(graph);
   for (const DirectedEdge& e : directed_edges(graph, indexed)) {
     const model::Corridor& corridor = graph.corridors[e.corridor];
     Json link{{"source", graph.nodes[e.u].id}, {"target", graph.nodes[e.v].id}, {"key", key++},
               {"routegraph_id", corridor.id}, {"oneway", corridor.oneway}, {"reversed", e.reversed},
-              {"length", model::corridor_length(graph, corridor)}};
+              {"length", model::corridor_length(lookup, corridor)}};
     if (corridor.width) link["width"] = *corridor.width;
     if (corridor.name) link["name"] = *corridor.name;
     if (corridor.vertical) {

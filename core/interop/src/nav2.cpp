@@ -9,6 +9,7 @@
 #include <set>
 
 #include "common.hpp"
+#include "routegraph/model/node_lookup.hpp"
 
 namespace routegraph::interop {
 namespace {
@@ -125,13 +126,14 @@ std::string write_nav2(const model::Graph& graph, const Nav2Options& options) {
                                           {"coordinates", Json::array({Json::array({{a.x(), a.y()}, {b.x(), b.y()}})})}}},
                             {"properties", std::move(properties)}});
   };
+  const model::NodeLookup lookup(graph);
   for (std::size_t c = 0; c < graph.corridors.size(); ++c) {
     const model::Corridor& corridor = graph.corridors[c];
     const auto& line = indexed.polylines[c];
     const auto& ids = chain_ids[c];
     // The cost is the corridor's length (a measured one, a lift's travel) shared by its segments
     // in proportion to their plan length (equally if it has none).
-    const double plan = model::polyline_length(line), length = model::corridor_length(graph, corridor);
+    const double plan = model::polyline_length(line), length = model::corridor_length(lookup, corridor);
     const auto share = [&, plan, length, segments = line.size() - 1](const model::Vec2& a, const model::Vec2& b) {
       return plan > 0.0 ? (b - a).norm() * length / plan : length / static_cast<double>(segments);
     };

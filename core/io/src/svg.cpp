@@ -6,6 +6,7 @@
 
 #include "routegraph/error.hpp"
 #include "routegraph/io/formats.hpp"
+#include "routegraph/model/node_lookup.hpp"
 #include "routegraph/model/topology.hpp"
 #include "text.hpp"
 
@@ -23,9 +24,9 @@ constexpr const char* kTextColour = "#222222";
 bool finite(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
 /// The corridor's polyline if it can be drawn: nodes present (or own geometry), all finite.
-std::optional<std::vector<Vec2>> drawable_polyline(const model::Graph& graph, const model::Corridor& corridor) {
+std::optional<std::vector<Vec2>> drawable_polyline(const model::NodeLookup& nodes, const model::Corridor& corridor) {
   try {
-    auto polyline = model::corridor_polyline(graph, corridor);
+    auto polyline = model::corridor_polyline(nodes, corridor);
     if (polyline.size() < 2 || !std::all_of(polyline.begin(), polyline.end(), finite)) return std::nullopt;
     return polyline;
   } catch (const ContractError&) {
@@ -47,8 +48,9 @@ class Canvas {
     };
     for (const auto& node : graph.nodes)
       if (finite(node.position)) extend(node.position);
+    const model::NodeLookup nodes(graph);
     for (const auto& corridor : graph.corridors)
-      if (auto polyline = drawable_polyline(graph, corridor))
+      if (auto polyline = drawable_polyline(nodes, corridor))
         for (const auto& p : *polyline) extend(p);
     if (min_x > max_x) min_x = max_x = min_y = max_y = 0.0;  // nothing drawable
     const double world_width = std::max(max_x - min_x + 2.0 * options.margin_m, 1.0);
@@ -121,8 +123,9 @@ double nice_length(double limit) {
 
 void write_corridors(std::string& out, const model::Graph& graph, const Canvas& canvas, const SvgOptions& options) {
   std::string fills, centres, arrows;
+  const model::NodeLookup nodes(graph);
   for (const auto& corridor : graph.corridors) {
-    auto polyline = drawable_polyline(graph, corridor);
+    auto polyline = drawable_polyline(nodes, corridor);
     if (!polyline) continue;
     const double width =
         corridor.width && std::isfinite(*corridor.width) && *corridor.width > 0.0 ? *corridor.width : options.default_width_m;

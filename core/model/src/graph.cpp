@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "routegraph/error.hpp"
+#include "routegraph/model/node_lookup.hpp"
 
 namespace routegraph::model {
 namespace {
@@ -43,14 +44,24 @@ double polyline_length(const std::vector<Vec2>& polyline) {
   return length;
 }
 
-std::vector<Vec2> corridor_polyline(const Graph& graph, const Corridor& corridor) {
-  if (corridor.geometry.size() >= 2) return corridor.geometry;
-  const Node* from = graph.find_node(corridor.from);
-  const Node* to = graph.find_node(corridor.to);
+namespace {
+/// Throws the error of a corridor whose end node is missing (from or to nullptr).
+void require_ends(const Node* from, const Node* to, const Corridor& corridor) {
   if (!from || !to)
     throw ContractError("corridor '" + corridor.id + "' refers to missing node '" +
                         (from ? corridor.to : corridor.from) + "'");
+}
+
+/// The corridor's polyline given its end nodes as found by either look-up (nullptr: missing).
+std::vector<Vec2> polyline_between(const Node* from, const Node* to, const Corridor& corridor) {
+  require_ends(from, to, corridor);
   return {from->position, to->position};
+}
+}  // namespace
+
+std::vector<Vec2> corridor_polyline(const Graph& graph, const Corridor& corridor) {
+  if (corridor.geometry.size() >= 2) return corridor.geometry;
+  return polyline_between(graph.find_node(corridor.from), graph.find_node(corridor.to), corridor);
 }
 
 double corridor_length(const Graph& graph, const Corridor& corridor) {
@@ -58,24 +69,34 @@ double corridor_length(const Graph& graph, const Corridor& corridor) {
   return polyline_length(corridor_polyline(graph, corridor));
 }
 
+NodeLookup::NodeLookup(const Graph& graph) {
+  nodes_.reserve(graph.nodes.size());
+  for (const Node& node : graph.nodes) nodes_.emplace(node.id, &node);  // the first of duplicates
+}
+
+const Node* NodeLookup::find(std::string_view id) const {
+  const auto it = nodes_.find(id);
+  return it == nodes_.end() ? nullptr : it->second;
+}
+
+std::vector<Vec2> corridor_polyline(const NodeLookup& nodes, const Corridor& corridor) {
+  if (corridor.geometry.size() >= 2) return corridor.geometry;
+  return polyline_between(nodes.find(corridor.from), nodes.find(corridor.to), corridor);
+}
+
+double corridor_length(const NodeLookup& nodes, const Corridor& corridor) {
+  if (corridor.measured_length) return *corridor.measured_length;
+  if (corridor.geometry.size() >= 2) return polyline_length(corridor.geometry);
+  const Node* from = nodes.find(corridor.from);
+  const Node* to = nodes.find(corridor.to);
+  require_ends(from, to, corridor);
+  return (to->position - from->position).norm();  // polyline_length of the two points, no copy
+}
+
 double total_length(const Graph& graph) {
-  std::unordered_map<std::string_view, const Node*> nodes;
-  nodes.reserve(graph.nodes.size());
-  for (const Node& node : graph.nodes) nodes.emplace(node.id, &node);  // the first of duplicates
+  const NodeLookup nodes(graph);
   double total = 0.0;
-  for (const Corridor& corridor : graph.corridors) {
-    if (corridor.measured_length) {
-      total += *corridor.measured_length;
-    } else if (corridor.geometry.size() >= 2) {
-      total += polyline_length(corridor.geometry);
-    } else {
-      const auto from = nodes.find(corridor.from), to = nodes.find(corridor.to);
-      if (from == nodes.end() || to == nodes.end())
-        throw ContractError("corridor '" + corridor.id + "' refers to missing node '" +
-                            (from == nodes.end() ? corridor.from : corridor.to) + "'");
-      total += (to->second->position - from->second->position).norm();
-    }
-  }
+  for (const Corridor& corridor : graph.corridors) total += corridor_length(nodes, corridor);
   return total;
 }
 
