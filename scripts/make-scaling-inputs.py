@@ -17,6 +17,7 @@ Usage (Debian's /usr/bin/python3 with numpy):
       and origin; for scripts/compare-peers.sh: gdc-2 2 x 2 = 3,600 x 2,800 cells).
 """
 
+import importlib.util
 import json
 import math
 import os
@@ -97,24 +98,15 @@ def tile_map(yaml_path, nx, ny, out_yaml):
 
     lines = open(yaml_path).read().splitlines()
     image = next(line.split(":", 1)[1].strip().strip("'\"") for line in lines if line.startswith("image:"))
-    with open(os.path.join(os.path.dirname(yaml_path), image), "rb") as f:
-        data = f.read()
-    fields, pos = [], 0
-    while len(fields) < 4:  # P5 header: magic, width, height, maxval (comments skipped)
-        while data[pos:pos + 1].isspace():
-            pos += 1
-        if data[pos:pos + 1] == b"#":
-            pos = data.index(b"\n", pos) + 1
-            continue
-        end = pos
-        while not data[end:end + 1].isspace():
-            end += 1
-        fields.append(data[pos:end].decode())
-        pos = end
-    if fields[0] != "P5" or int(fields[3]) > 255:
-        sys.exit(f"{image}: only 8-bit P5 maps are tiled")
-    width, height = int(fields[1]), int(fields[2])
-    pixels = np.frombuffer(data, np.uint8, width * height, pos + 1).reshape(height, width)
+    # the baseline's PGM reader (P5 / P2, 8 or 16 bit), so that both read the map alike
+    spec = importlib.util.spec_from_file_location(
+        "skeleton_baseline", os.path.join(os.path.dirname(os.path.abspath(__file__)), "skeleton-baseline.py"))
+    baseline = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(baseline)
+    pixels, maxval = baseline.read_pgm(os.path.join(os.path.dirname(yaml_path), image))
+    if maxval > 255:
+        sys.exit(f"{image}: only 8-bit maps are tiled")
+    pixels = pixels.astype(np.uint8)
     tiled = np.tile(pixels, (ny, nx))
     pgm = out_yaml.rsplit(".", 1)[0] + ".pgm"
     with open(pgm, "wb") as f:
