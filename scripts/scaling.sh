@@ -23,13 +23,16 @@
 #   OUT_DIR     inputs, outputs and raw.tsv go here (about 1.5 GB at the largest size)
 #   RUNS        runs per command and size (default 3; the table gives medians), or one number
 #               per size ("3 3 1": one run at the largest size)
-# Environment: SCALING_SIZES="0 1 2" picks size indices (0 = smallest); PYTHON (default
-# /usr/bin/python3, Debian's, with numpy).
+# Environment: SCALING_SIZES="0 1 2" picks size indices (0 = smallest); SCALING_ONLY=REGEX runs
+# only the commands whose name matches (grep -E); SCALING_LONG_DRIVE_SIZES (default "0 1"): the
+# sizes at which `localize` also runs a 100 m drive (the 30 m drive has no corner, so the
+# localizer never propagates; the 100 m one has about 6 corners and costs O(samples x live
+# hypotheses): minutes at 10^6 junctions); PYTHON (default /usr/bin/python3, Debian's, numpy).
 # Output: OUT_DIR/raw.tsv (one line per run: command, size index, N, wall, cpu, rss KiB, load
 # average before the run) and the table on stdout (also OUT_DIR/table.md).
 set -euo pipefail
 if [[ $# -lt 2 ]]; then
-  sed -n '2,27p' "$0" >&2
+  sed -n '2,31p' "$0" >&2
   exit 2
 fi
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -59,6 +62,7 @@ junctions() {  # junctions GRAPH: ordinary junctions from `info --json`
 measure() {
   local name=$1 s=$2 n=$3
   shift 3
+  if [[ -n ${SCALING_ONLY:-} ]] && ! grep -qE -- "$SCALING_ONLY" <<< "$name"; then return 0; fi
   progress "$name, size $s (N = $n)"
   local runs=${runs_list[$s]:-${runs_list[0]}}
   for ((r = 0; r < runs; r++)); do
@@ -86,6 +90,7 @@ for s in "${sizes[@]}"; do
   "$py" "$root/scripts/make-scaling-inputs.py" lines "${osm_nodes[$s]}" "$d/lines.geojson" > /dev/null
   "$py" "$root/scripts/make-scaling-inputs.py" map "${map_side[$s]}" "$d/map.yaml" > /dev/null
   "$rg" simulate "$d/grid.rgx" --random-walk 30 --seed 3 -o "$d/drive.log" --truth "$d/drive.truth.csv" > /dev/null
+  "$rg" simulate "$d/grid.rgx" --random-walk 100 --seed 3 -o "$d/drive100.log" --truth "$d/drive100.truth.csv" > /dev/null
   n=$(junctions "$d/grid.rgx")
   last="n$((k - 1))_$((k - 1))"
 
@@ -102,6 +107,9 @@ for s in "${sizes[@]}"; do
   measure "simulate (100 m walk)" "$s" "$n" "$rg" simulate "$d/grid.rgx" --random-walk 100 --seed 3 \
     -o "$d/sim.log" --truth "$d/sim.truth.csv"
   measure "localize (30 m simulated drive)" "$s" "$n" "$rg" localize "$d/grid.rgx" "$d/drive.log" -o "$d/trace.csv"
+  if grep -qw "$s" <<< "${SCALING_LONG_DRIVE_SIZES:-0 1}"; then
+    measure "localize (100 m simulated drive)" "$s" "$n" "$rg" localize "$d/grid.rgx" "$d/drive100.log" -o "$d/trace100.csv"
+  fi
 
   # imports: N = junctions of the result (the input grows with it)
   "$rg" import osm "$d/streets.osm" -o "$d/streets.rgx" > /dev/null
