@@ -11,6 +11,7 @@ packages=(
   python3-networkx python3-osmnx           # tests/interop: OSMnx and networkx load the GraphML and node-link exports
   clang-14 libclang-rt-14-dev  # the sanitizer build (scripts/sanitize.sh) and the fuzz targets (scripts/fuzz.sh)
   libcpp-httplib-dev chromium chromium-driver python3-selenium  # routegraph edit and its browser test
+  time python3-scipy python3-skimage       # scripts/scaling.sh, scripts/compare-peers.sh (/usr/bin/time; the skeleton baseline)
 )
 sudo_cmd=()
 [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
