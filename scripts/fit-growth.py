@@ -8,7 +8,7 @@ median peak RSS MiB; the exponent b of cpu = a * N^b fitted by least squares on 
 log N over all sizes, the same for memory, and the slope between the two largest sizes (the
 asymptotic part: at the smallest size process start-up, about 5 ms, is a large share).
 A command is flagged (**) when either CPU exponent exceeds 1.15 (worse than O(N log N) over a
-decade: N log N gives 1.05-1.10 from 10^4 to 10^6). CPU times are rounded to 10 ms by
+decade: N log N gives 1 + 1 / ln N, 1.07-1.11 from 10^4 to 10^6). CPU times are rounded to 10 ms by
 /usr/bin/time; a median of 0 is taken as 5 ms for the fit.
 """
 
