@@ -137,6 +137,10 @@ put('carmen/odom-fields.log', odoms() + 'ODOM 1 2 3\n')
 put('carmen/heading-1e300.log', odoms() + 'ODOM 3.0 0.0 1e300 0.0 0.0 0.0 106 host 106\n')
 put('carmen/binary.log', b'\x00\x01\x02\x03' * 50)
 put('carmen/corrupt.log.gz', gzip.compress(odoms().encode())[:25] + b'\xff' * 25)
+# Time going back by more than the 1 s of clock jitter allowed (issue #16): an ODOM line, and a
+# FLASER line (the scan's own ODOM pose after it would take the scan's time).
+put('carmen/time-backwards.log', odoms() + ODOM.format(x=3.0, t=102.5))
+put('carmen/flaser-time-backwards.log', odoms() + 'FLASER 3 1.0 2.0 1.0 3 0 0 3 0 0 90 host 90\n')
 CSV = 't,x,y,theta,left,right\n'
 put('csv/time-backwards.csv', CSV + '0,0,0,0,1,1\n1,1,0,0,1,1\n0.5,2,0,0,1,1\n')
 put('csv/field-is-text.csv', CSV + '0,0,0,0,1,1\n1,one,0,0,1,1\n')

@@ -1,4 +1,5 @@
 // CARMEN log reader: ODOM, FLASER and ROBOTLASER1 lines (format notes in reader.hpp).
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -69,7 +70,10 @@ std::optional<std::size_t> side_beam(double start, double step, std::size_t beam
 class CarmenParser final : public LineParser {
  public:
   CarmenParser(std::string source, const ReadOptions& options, bool streaming)
-      : options_(options), streaming_(streaming), bad_(drive_, options.skip_bad_lines), clock_(drive_) {
+      : options_(options),
+        streaming_(streaming),
+        bad_(drive_, options.skip_bad_lines),
+        clock_(drive_, options.max_time_step_back_s) {
     drive_.source = std::move(source);
   }
 
@@ -119,6 +123,8 @@ class CarmenParser final : public LineParser {
       return;
     }
     const std::string_view type = tokens.front();
+    scan_before_ = scanned_;
+    scanned_ = false;
     std::optional<std::string> problem;
     if (type == "ODOM") problem = parse_odom(tokens);
     else if (type == "FLASER") problem = parse_flaser(tokens);
@@ -129,8 +135,31 @@ class CarmenParser final : public LineParser {
     if (problem) bad_.report(drive_.source, number_, *problem);
   }
 
-  Pose make_pose(double t, double x, double y, double theta) {
-    return Pose{clock_.repair(t), x, y, theta, next_order_++};
+  /// The pose of the current line, stamped `t` (seconds); or the problem with its time.
+  std::optional<std::string> make_pose(const char* what, double t, double x, double y, double theta, Pose& pose) {
+    double time = 0.0;
+    if (auto problem = clock_.take(what, t, number_, time)) return problem;
+    pose = Pose{time, x, y, theta, next_order_++};
+    return std::nullopt;
+  }
+
+  /// Remembers the poses of the laser line just read (laser and odometry / robot pose), for
+  /// is_scan_pose.
+  void remember_scan(const double* poses) {
+    std::copy(poses, poses + 6, scan_poses_);
+    scanned_ = true;
+  }
+
+  /// Whether an ODOM pose directly follows a laser line and repeats one of its poses (within
+  /// 1 mm and 1 mrad): the pose of that scan, as the corrected Radish logs write it after
+  /// every scan (with a timestamp of 0 or of uninitialised memory).
+  bool is_scan_pose(double x, double y, double theta) const {
+    if (!scan_before_) return false;
+    for (int k = 0; k < 2; ++k) {
+      const double* p = scan_poses_ + 3 * k;
+      if (std::abs(x - p[0]) <= 1e-3 && std::abs(y - p[1]) <= 1e-3 && std::abs(theta - p[2]) <= 1e-3) return true;
+    }
+    return false;
   }
 
   std::optional<std::string> parse_odom(const std::vector<std::string_view>& tokens) {
@@ -141,7 +170,14 @@ class CarmenParser final : public LineParser {
     double v[7];
     if (!parse_numbers(tokens, 1, 7, v)) return std::string("ODOM field is not a finite number");
     if (auto problem = bad_pose("ODOM", v[0], v[1], v[2])) return problem;
-    odoms_.push_back(make_pose(v[6], v[0], v[1], v[2]));
+    Pose pose;
+    if (is_scan_pose(v[0], v[1], v[2])) {  // the scan's time, whatever this line says
+      pose = Pose{lasers_.back().pose.t, v[0], v[1], v[2], next_order_++};
+      if (v[6] != pose.t) clock_.count_repair();
+    } else if (auto problem = make_pose("ODOM", v[6], v[0], v[1], v[2], pose)) {
+      return problem;
+    }
+    odoms_.push_back(pose);
     ++drive_.odom_lines;
     return std::nullopt;
   }
@@ -166,7 +202,8 @@ class CarmenParser final : public LineParser {
     if (auto problem = bad_pose("FLASER", v[0], v[1], v[2])) return problem;
     if (auto problem = bad_pose("FLASER odometry", v[3], v[4], v[5])) return problem;
     LaserLine laser;
-    laser.pose = make_pose(v[6], v[3], v[4], v[5]);
+    if (auto problem = make_pose("FLASER", v[6], v[3], v[4], v[5], laser.pose)) return problem;
+    remember_scan(v);
     // Scans span 180 deg from -90 deg: beam 0 = right, beam n-1 = left.
     if (n >= 2) {
       laser.right_raw = ranges.front();
@@ -204,7 +241,8 @@ class CarmenParser final : public LineParser {
     if (auto problem = bad_pose("ROBOTLASER1 laser", v[0], v[1], v[2])) return problem;
     if (auto problem = bad_pose("ROBOTLASER1 robot", v[3], v[4], v[5])) return problem;
     LaserLine laser;
-    laser.pose = make_pose(v[11], v[3], v[4], v[5]);
+    if (auto problem = make_pose("ROBOTLASER1", v[11], v[3], v[4], v[5], laser.pose)) return problem;
+    remember_scan(v);
     laser.line_max = head[3];
     const double start = head[0], step = head[2];
     if (auto right = side_beam(start, step, n, -std::numbers::pi / 2)) laser.right_raw = ranges[*right];
@@ -290,6 +328,8 @@ class CarmenParser final : public LineParser {
   std::vector<LaserLine> lasers_;
   std::size_t next_order_ = 0;
   double param_max_ = 0.0;
+  double scan_poses_[6] = {};              // the last laser line's two poses (x y theta each)
+  bool scanned_ = false, scan_before_ = false;  // this / the previous message line was a laser line
 };
 
 }  // namespace

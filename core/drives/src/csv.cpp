@@ -1,4 +1,5 @@
 // CSV drive format reader (format notes in reader.hpp, writer in drive.cpp).
+#include <cstdio>
 #include <optional>
 
 #include "readers.hpp"
@@ -69,12 +70,16 @@ class CsvParser final : public LineParser {
       return;
     }
     if (any_ && s.t < last_t_) {
+      char back[32];
+      std::snprintf(back, sizeof back, "%.3g", last_t_ - s.t);
       bad_.report(drive_.source, number,
-                  "time goes backwards (t " + std::string(fields[0]) + " is before the previous sample)");
+                  "time goes backwards by " + std::string(back) + " s (t " + std::string(fields[0]) +
+                      " is before the previous sample's, line " + std::to_string(last_line_) + ")");
       return;
     }
     any_ = true;
     last_t_ = s.t;
+    last_line_ = number;
     out.push_back(s);
   }
 
@@ -86,6 +91,7 @@ class CsvParser final : public LineParser {
   BadLines bad_;
   bool header_seen_ = false, any_ = false;
   double last_t_ = 0.0;
+  int last_line_ = 0;
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <zlib.h>
 
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 
@@ -103,14 +104,29 @@ std::optional<std::string> bad_pose(const char* what, double x, double y, double
   return std::nullopt;
 }
 
-double TimeKeeper::repair(double t) {
+namespace {
+std::string seconds(double value, int digits) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+  return buffer;
+}
+}  // namespace
+
+std::optional<std::string> TimeKeeper::take(const char* what, double t, int line, double& out) {
   if (started_ && (t == 0.0 || t < last_)) {
+    if (t != 0.0 && last_ - t > tolerance_s_)
+      return std::string(what) + " timestamp " + seconds(t, 10) + " goes back " + seconds(last_ - t, 3) +
+             " s from line " + std::to_string(last_line_) + " (" + seconds(last_, 10) +
+             "); time must not run backwards by more than " + seconds(tolerance_s_, 3) + " s";
     ++drive_.time_repairs;
-    return last_;
+    out = last_;
+    return std::nullopt;
   }
   started_ = true;
   last_ = t;
-  return t;
+  last_line_ = line;
+  out = t;
+  return std::nullopt;
 }
 
 }  // namespace routegraph::drives::detail

@@ -44,16 +44,25 @@ class BadLines {
   bool skip_;
 };
 
-/// Keeps Sample::t non-decreasing: 0 or backwards timestamps take the previous time.
+/// Keeps Sample::t non-decreasing (reader.hpp, "Time"). A timestamp of 0 (no time) or one at
+/// most `tolerance_s` seconds before the previous line's takes the previous time (counted in
+/// Drive::time_repairs); one further back is refused.
 class TimeKeeper {
  public:
-  explicit TimeKeeper(Drive& drive) : drive_(drive) {}
-  double repair(double t);
+  TimeKeeper(Drive& drive, double tolerance_s) : drive_(drive), tolerance_s_(tolerance_s) {}
+  /// The time (seconds) of line `line` stamped `t`, in `out`; or, when `t` goes back by more
+  /// than the tolerance, the problem in words, starting with `what` (the message type); the
+  /// keeper is then unchanged (the line is not taken).
+  std::optional<std::string> take(const char* what, double t, int line, double& out);
+  /// Records that a line's own timestamp was not used (Drive::time_repairs).
+  void count_repair() { ++drive_.time_repairs; }
 
  private:
   Drive& drive_;
+  double tolerance_s_;
   bool started_ = false;
   double last_ = 0.0;
+  int last_line_ = 0;
 };
 
 }  // namespace routegraph::drives::detail

@@ -45,7 +45,7 @@ struct Drive {
   std::size_t ignored_lines = 0;     ///< comments, PARAM, SYNC, NEFF and other message types
   std::size_t skipped_lines = 0;     ///< malformed lines skipped (ReadOptions::skip_bad_lines)
   std::vector<std::string> warnings; ///< first messages about skipped lines (at most kMaxWarnings)
-  std::size_t time_repairs = 0;      ///< timestamps that were 0 or went backwards (see reader.hpp)
+  std::size_t time_repairs = 0;      ///< CARMEN timestamps not used as written: 0, a scan's repeated pose, jitter (reader.hpp)
   /// Metres; CARMEN only: a range at or above this value counted as "no return". 0 for CSV.
   double no_return_range = 0.0;
 

@@ -32,8 +32,17 @@
 //   and odometry, ROBOTLASER1 laser and robot) more than 1e9 m from the origin or with |theta|
 //   above 1e4 rad; a reading count above 100,000 ("FLASER declares N readings, above the limit
 //   of 100000"). Numbers must be finite everywhere.
-// - Time: a timestamp of 0, or one smaller than the previous line's, is replaced by the previous
-//   line's time (corrected Radish logs write 0 after every scan); counted in Drive::time_repairs.
+// - Time (seconds; a line's first timestamp, the ipc one; the logger's after the hostname is
+//   not read): a timestamp of 0 means "no time" and takes the previous line's time. An ODOM
+//   line directly after a laser line that repeats the scan's pose (laser or odometry pose,
+//   within 1 mm and 1 mrad) is that scan's pose and takes the scan's time, whatever its own
+//   timestamp: the corrected Radish logs write such a line after every scan, stamped 0 or with
+//   uninitialised memory (6.1e-62, -1290.56, 25.23). A timestamp before the previous line's by
+//   at most ReadOptions::max_time_step_back_s (clock jitter between the logger's message
+//   sources) takes the previous line's time. Each of these is counted in Drive::time_repairs.
+//   A timestamp further back is refused (a malformed line, see skip_bad_lines): "ODOM
+//   timestamp 3.52 goes back 21.7 s from line 10031 (25.23); time must not run backwards by
+//   more than 1 s".
 //
 // CSV: see write_csv in drive.hpp. Header `t,x,y,theta,left,right` required (spaces around
 // fields allowed); blank lines and lines starting with '#' ignored; left/right may be empty
@@ -60,6 +69,10 @@ struct ReadOptions {
   /// Seconds; an ODOM sample gets no ranges if the nearest laser line is further away in time.
   /// Default: unlimited (the corrected Radish logs have one scan every ~3 s).
   double max_pairing_gap_s = std::numeric_limits<double>::infinity();
+  /// Seconds, >= 0; CARMEN only: a timestamp at most this much before the previous line's is
+  /// clock jitter and takes the previous time, one further back is a malformed line. (The
+  /// Intel Research Lab log steps back by up to 0.90 s between its odometry messages.)
+  double max_time_step_back_s = 1.0;
 };
 
 /// Reads a drive (see the format notes above).
