@@ -2,17 +2,31 @@
 # Fuzzes every reader and the topology builder for a bounded time each (docs/robustness.md).
 #
 #   scripts/fuzz.sh [SECONDS] [TARGET...]     default 60 s per target, every target
+#   scripts/fuzz.sh --runs N [--max-time SECONDS] [TARGET...]
+#                                             N executions per target (at most SECONDS each)
 #
 # Builds the libFuzzer targets (fuzz/, clang-14, ASan + UBSan) in build-fuzz, seeds each
 # target's corpus from the fixtures (tests/) and ../shared/data, and runs the targets one at a
-# time under `nice -n 19` (the CPU is shared). Corpora grow in build-fuzz/corpus/TARGET;
+# time under `nice -n 15` (ROUTEGRAPH_FUZZ_NICE; the CPU is shared). Corpora grow in build-fuzz/corpus/TARGET;
 # crashes, timeouts (10 s per input) and out-of-memory inputs (2 GB) land in
 # build-fuzz/findings/TARGET/ and make the script exit 1. One summary line per target:
-# executions, seconds, findings.
+# executions, wall seconds, corpus files, findings.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds=${1:-60}
-shift || true
+runs=0
+seconds=60
+if [[ ${1:-} == --runs ]]; then
+  runs=${2:?--runs needs a count}
+  shift 2
+  seconds=0  # no time limit unless --max-time
+  if [[ ${1:-} == --max-time ]]; then
+    seconds=${2:?--max-time needs seconds}
+    shift 2
+  fi
+else
+  seconds=${1:-60}
+  shift || true
+fi
 build=${ROUTEGRAPH_FUZZ_BUILD_DIR:-build-fuzz}
 shared=${ROUTEGRAPH_SHARED_DATA:-../shared/data}
 all=(native_xml graph_geojson geojson_lines osm_xml osm_gzip svg_lines wall_plan indoorgml map_yaml map_pgm carmen csv_drive topology_builder)
@@ -53,11 +67,16 @@ for target in "${targets[@]}"; do
   done
   [[ -n $(ls -A "$seeds") ]] || printf 'seed' > "$seeds/empty"
   log=$build/fuzz-$target.log
-  nice -n 19 "$build/fuzz/fuzz_$target" "$corpus" "$seeds" -max_total_time="$seconds" -timeout=10 \
+  limits=(-max_total_time="$seconds")
+  [[ $runs == 0 ]] || limits+=(-runs="$runs")
+  start=$(date +%s)
+  nice -n "${ROUTEGRAPH_FUZZ_NICE:-15}" "$build/fuzz/fuzz_$target" "$corpus" "$seeds" "${limits[@]}" -timeout=10 \
     -rss_limit_mb=2048 -max_len=65536 -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1 || true
+  wall=$(($(date +%s) - start))
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
   found=$(find "$findings" -type f | wc -l)
-  echo "$target: $execs executions in ${seconds} s, $found finding(s) (log $log)"
+  files=$(find "$corpus" -type f | wc -l)
+  echo "$target: $execs executions in $wall s, corpus $files files, $found finding(s) (log $log)"
   [[ $found == 0 ]] || status=1
 done
 rm -rf /tmp/routegraph-fuzz-*
