@@ -2,6 +2,8 @@
 // with a hash grid (1e-9 m), crossings with routegraph::geometry::intersect (CGAL exact
 // predicates), near misses by snapping line ends onto the nearest other line.
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <tuple>
 
 #include "internal.hpp"
@@ -71,6 +73,100 @@ PieceKey piece_key(const CleanLine& line, const Vec2& a, const Vec2& b) {
   const Vec2& p = a_first ? a : b;
   const Vec2& q = a_first ? b : a;
   return {line.level, line.layer, p.x(), p.y(), q.x(), q.y()};
+}
+
+// A line running back and forth along one straight line (refs 0 1 0 2 0 3 ... of one way):
+// a maximal run of consecutive segments whose points all lie within kOnVertex of the straight
+// line through the run's first segment, turning back at least once. Its segments overlap each
+// other; noded pairwise (each overlap at its midpoint) n of them cost n^2 / 2 meetings and
+// sequences of n^2 / 2 vertices. Instead the run is replaced by a walk over its own points
+// sorted along the line, which covers the same pieces of the line in the same directions:
+//   from the run's start s down to the lowest point, up to the highest, down to its end e
+//   (for s above e, mirrored), so every piece outside [s, e] is walked both ways, as the run
+//   walks it (an even number of times, ending where it began), and every piece within [s, e]
+//   from s towards e. A one-way line also walks back (and on again) over the pieces within
+//   [s, e] that the run crosses three times or more, i.e. against its way too.
+// The walk has at most three times as many points as the run; a run along one piece (a
+// bounce between two points) walks exactly as before. Sorting makes it O(n log n).
+
+// The walk replacing points[first .. last] (a run as above), from points[first] to points[last].
+// `dir`: the unit direction of the line.
+std::vector<Vec2> walk_run(const std::vector<Vec2>& points, std::size_t first, std::size_t last, const Vec2& dir,
+                           bool oneway) {
+  const Vec2 origin = points[first];
+  std::vector<std::pair<double, std::uint32_t>> along;  // (parameter, point index)
+  for (std::size_t i = first; i <= last; ++i) along.emplace_back((points[i] - origin).dot(dir), static_cast<std::uint32_t>(i));
+  std::sort(along.begin(), along.end());
+  std::vector<Vec2> breaks;                 // distinct positions, ascending
+  std::vector<std::uint32_t> index_of(last - first + 1);  // point -> breakpoint
+  for (const auto& [t, i] : along) {
+    if (breaks.empty() || !(points[i] == breaks.back())) breaks.push_back(points[i]);
+    index_of[i - first] = static_cast<std::uint32_t>(breaks.size() - 1);
+  }
+  std::size_t s = index_of[0], e = index_of[last - first];
+  if (s > e) {  // mirror, so that the walk from s to e ascends
+    std::reverse(breaks.begin(), breaks.end());
+    for (auto& k : index_of) k = static_cast<std::uint32_t>(breaks.size() - 1 - k);
+    s = breaks.size() - 1 - s;
+    e = breaks.size() - 1 - e;
+  }
+  // Crossings per piece (difference array), for the pieces a one-way run walks back over.
+  std::vector<int> crossings(breaks.size() + 1, 0);
+  if (oneway)
+    for (std::size_t i = first; i < last; ++i) {
+      const auto [a, b] = std::minmax(index_of[i - first], index_of[i + 1 - first]);
+      ++crossings[a];
+      --crossings[b];
+    }
+  for (std::size_t k = 1; k < crossings.size(); ++k) crossings[k] += crossings[k - 1];
+  std::vector<Vec2> walk;
+  for (std::size_t k = s + 1; k-- > 0;) walk.push_back(breaks[k]);  // s down to the lowest
+  for (std::size_t k = 1; k < breaks.size(); ++k) {                 // up to the highest
+    walk.push_back(breaks[k]);
+    // At the top of a block of pieces within [s, e] walked three times or more: back and on.
+    if (oneway && k <= e && k > s && crossings[k - 1] >= 3 && (k == e || crossings[k] < 3)) {
+      std::size_t bottom = k - 1;
+      while (bottom > s && crossings[bottom - 1] >= 3) --bottom;
+      for (std::size_t j = k; j-- > bottom;) walk.push_back(breaks[j]);
+      for (std::size_t j = bottom + 1; j <= k; ++j) walk.push_back(breaks[j]);
+    }
+  }
+  for (std::size_t k = breaks.size() - 1; k-- > e;) walk.push_back(breaks[k]);  // down to e
+  return walk;
+}
+
+// The line's points with every run back and forth along one straight line walked as above;
+// nullopt if the line has none.
+std::optional<std::vector<Vec2>> walk_back_and_forth(const CleanLine& line) {
+  const auto& points = line.points;
+  std::optional<std::vector<Vec2>> result;
+  std::size_t copied = 0;  // points[0, copied) are in *result
+  for (std::size_t first = 0; first + 1 < points.size();) {
+    // The straight line through the run's start and its point farthest from it so far (a
+    // first segment of 10 cm whose ends were projected with 1e-10 m of noise would point 1e-9
+    // rad off, 1e-7 m at 100 m).
+    const Vec2 origin = points[first];
+    Vec2 far = points[first + 1];
+    std::size_t last = first + 1;
+    bool turns = false;
+    while (last + 1 < points.size() &&
+           std::abs(model::cross((far - origin).normalized(), points[last + 1] - origin)) <= kOnVertex) {
+      turns = turns || (points[last] - points[last - 1]).dot(points[last + 1] - points[last]) < 0.0;
+      ++last;
+      if ((points[last] - origin).squaredNorm() > (far - origin).squaredNorm()) far = points[last];
+    }
+    if (turns) {
+      if (!result) result.emplace();
+      result->insert(result->end(), points.begin() + static_cast<std::ptrdiff_t>(copied),
+                     points.begin() + static_cast<std::ptrdiff_t>(first));
+      const std::vector<Vec2> walk = walk_run(points, first, last, (far - origin).normalized(), line.oneway);
+      result->insert(result->end(), walk.begin(), walk.end() - 1);  // the run's end starts what follows
+      copied = last;
+    }
+    first = last;
+  }
+  if (result) result->insert(result->end(), points.begin() + static_cast<std::ptrdiff_t>(copied), points.end());
+  return result;
 }
 
 // Crossings between segments of lines that do not share a vertex there. Every segment is its
@@ -240,7 +336,15 @@ std::size_t snap_ends(const std::vector<CleanLine>& lines, double tolerance, Ver
 
 }  // namespace
 
-Noded node_lines(const std::vector<CleanLine>& lines, double snap_tolerance_m) {
+Noded node_lines(const std::vector<CleanLine>& input, double snap_tolerance_m) {
+  // Runs back and forth along one straight line, walked once (walk_back_and_forth).
+  std::vector<CleanLine> walked;
+  for (std::size_t l = 0; l < input.size(); ++l)
+    if (auto points = walk_back_and_forth(input[l])) {
+      if (walked.empty()) walked = input;
+      walked[l].points = std::move(*points);
+    }
+  const std::vector<CleanLine>& lines = walked.empty() ? input : walked;
   Noded noded;
   VertexRegistry registry(noded.positions);
   const std::vector<Insertion> insertions = crossing_insertions(lines);
