@@ -63,8 +63,8 @@ for target in "${targets[@]}"; do
   findings=$build/findings/$target
   mkdir -p "$corpus" "$seeds" "$findings"
   seeds_of "$target" | while read -r f; do
-    [[ -f $f && $(stat -c %s "$f") -le 262144 ]] && cp "$f" "$seeds/$(echo "$f" | tr '/' '_')"
-  done
+    if [[ -f $f && $(stat -c %s "$f") -le 262144 ]]; then cp "$f" "$seeds/$(echo "$f" | tr '/' '_')"; fi
+  done  # (an if: a last seed above the size must not end the loop with status 1 under set -e)
   [[ -n $(ls -A "$seeds") ]] || printf 'seed' > "$seeds/empty"
   log=$build/fuzz-$target.log
   limits=(-max_total_time="$seconds")
