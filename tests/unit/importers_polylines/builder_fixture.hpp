@@ -13,6 +13,13 @@
 
 namespace routegraph::importers::test {
 
+/// Default options, keeping every component (not only the largest).
+inline BuildOptions keep_all() {
+  BuildOptions options;
+  options.keep_largest_component = false;
+  return options;
+}
+
 inline SourceLine make_line(std::string id, std::initializer_list<model::Vec2> points) {
   SourceLine line;
   line.id = std::move(id);

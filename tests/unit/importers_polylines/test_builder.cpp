@@ -12,14 +12,9 @@ using model::Vec2;
 using test::corridor_between;
 using test::degree;
 using test::expect_valid;
+using test::keep_all;
 using test::make_line;
 using test::node_at;
-
-BuildOptions keep_all() {
-  BuildOptions options;
-  options.keep_largest_component = false;
-  return options;
-}
 
 TEST(BuildGraph, TwoLinesCrossingWithoutSharedVertexGetACrossingNode) {
   BuildReport report;

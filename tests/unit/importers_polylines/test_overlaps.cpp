@@ -14,13 +14,8 @@ namespace {
 
 using model::Vec2;
 using test::expect_valid;
+using test::keep_all;
 using test::make_line;
-
-BuildOptions keep_all() {
-  BuildOptions options;
-  options.keep_largest_component = false;
-  return options;
-}
 
 /// Corridors as (from, to, one-way) with positions in millimetres; a two-way corridor's ends
 /// in ascending order, so that graphs built from different lines compare.
