@@ -16,6 +16,7 @@ namespace routegraph::importers::detail {
 namespace {
 
 constexpr std::size_t kChunkBytes = std::size_t{4} << 20;
+constexpr std::size_t kFirstChunkBytes = std::size_t{64} << 10;
 
 bool is_name_end(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '/' || c == '>';
@@ -59,9 +60,12 @@ bool XmlChildStream::fill() {
     buffer_.erase(0, pos_);
     pos_ = 0;
   }
+  // Chunks grow from 64 KB to kChunkBytes with what was read, so that a small file does not
+  // zero-fill 4 MB twice (the fuzz target ran at 2 inputs a second under ASan).
+  const std::size_t chunk = std::min(kChunkBytes, std::max(kFirstChunkBytes, bytes_read_));
   const std::size_t old_size = buffer_.size();
-  buffer_.resize(old_size + kChunkBytes);
-  const std::size_t got = read_(buffer_.data() + old_size, kChunkBytes);
+  buffer_.resize(old_size + chunk);
+  const std::size_t got = read_(buffer_.data() + old_size, chunk);
   buffer_.resize(old_size + got);
   if (got == 0) {
     eof_ = true;
