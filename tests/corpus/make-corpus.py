@@ -96,6 +96,8 @@ def gml(a='0 0 0', b='20 0 0', edge=True):
     e = ('<edges gml:id="E"><transitionMember><Transition gml:id="AB"><connects xlink:href="#A"/><connects xlink:href="#B"/>'
          '</Transition></transitionMember></edges>\n') if edge else ''
     return GML_HEAD + '<nodes gml:id="N">\n' + state('A', a) + state('B', b) + '</nodes>\n' + e + GML_TAIL
+# Fuzz finding (fuzz_indoorgml): a document without any element made the reader bind a null root.
+put('indoorgml/no-root-element.gml', '<?xml version="1.0" encoding="UTF-8"?>\n<!-- no element at all -->\n')
 put('indoorgml/truncated.gml', gml()[:300])
 put('indoorgml/not-indoorgml.gml', '<?xml version="1.0"?>\n<CityModel/>\n')
 put('indoorgml/position-is-text.gml', gml(b='twenty 0 0'))

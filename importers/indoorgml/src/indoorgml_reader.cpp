@@ -239,6 +239,8 @@ IndoorNetwork parse_indoorgml_network(std::string_view text, const std::string& 
   tinyxml2::XMLDocument document;
   if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
     throw InputError(source, document.ErrorLineNum() > 0 ? document.ErrorLineNum() : 1, "", io::xml_error_text(document.ErrorID()));
+  if (document.RootElement() == nullptr)  // only text, comments or a declaration (fuzz finding)
+    throw InputError(source, 1, "", "no root element: not an IndoorGML document");
   return NetworkReader(source).read(*document.RootElement());
 }
 

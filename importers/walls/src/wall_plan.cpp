@@ -127,6 +127,14 @@ bool contains(const Element& element, const Vec2& p, double tolerance) {
 }
 
 // The raster under construction: cells bottom row first, cell centres at origin + (c + 0.5, r + 0.5) * res.
+// A cell index computed in doubles (possibly huge, infinite or NaN for a coordinate far off the
+// raster: fuzz finding, x1="1e122") as an int in [-1, n], so that the cast is defined and the
+// clamps to [0, n - 1] below still leave an empty range for a far-off shape.
+int cell_index(double v, int n) {
+  if (!(v >= -1.0)) return -1;  // also NaN
+  return v > double(n) ? n : static_cast<int>(v);
+}
+
 class Raster {
  public:
   Raster(Vec2 origin, double res, int width, int height)
@@ -148,8 +156,8 @@ class Raster {
       }
       std::sort(crossings.begin(), crossings.end());
       for (std::size_t i = 0; i + 1 < crossings.size(); i += 2) {
-        const int c0 = std::max(0, static_cast<int>(std::ceil((crossings[i] - origin_.x()) / res_ - 0.5)));
-        const int c1 = std::min(width_ - 1, static_cast<int>(std::ceil((crossings[i + 1] - origin_.x()) / res_ - 0.5)) - 1);
+        const int c0 = std::max(0, cell_index(std::ceil((crossings[i] - origin_.x()) / res_ - 0.5), width_));
+        const int c1 = std::min(width_ - 1, cell_index(std::ceil((crossings[i + 1] - origin_.x()) / res_ - 0.5), width_) - 1);
         for (int c = c0; c <= c1; ++c) cells_[static_cast<std::size_t>(r) * width_ + c] = value;
       }
     }
@@ -157,10 +165,10 @@ class Raster {
 
   // Occupies the cells whose centres are within radius of the segment a-b.
   void stroke(const Vec2& a, const Vec2& b, double radius) {
-    const int c0 = std::max(0, static_cast<int>(std::floor((std::min(a.x(), b.x()) - radius - origin_.x()) / res_)));
-    const int c1 = std::min(width_ - 1, static_cast<int>(std::floor((std::max(a.x(), b.x()) + radius - origin_.x()) / res_)));
-    const int r0 = std::max(0, static_cast<int>(std::floor((std::min(a.y(), b.y()) - radius - origin_.y()) / res_)));
-    const int r1 = std::min(height_ - 1, static_cast<int>(std::floor((std::max(a.y(), b.y()) + radius - origin_.y()) / res_)));
+    const int c0 = std::max(0, cell_index(std::floor((std::min(a.x(), b.x()) - radius - origin_.x()) / res_), width_));
+    const int c1 = std::min(width_ - 1, cell_index(std::floor((std::max(a.x(), b.x()) + radius - origin_.x()) / res_), width_));
+    const int r0 = std::max(0, cell_index(std::floor((std::min(a.y(), b.y()) - radius - origin_.y()) / res_), height_));
+    const int r1 = std::min(height_ - 1, cell_index(std::floor((std::max(a.y(), b.y()) + radius - origin_.y()) / res_), height_));
     for (int r = r0; r <= r1; ++r)
       for (int c = c0; c <= c1; ++c) {
         const Vec2 centre = origin_ + Vec2((c + 0.5) * res_, (r + 0.5) * res_);

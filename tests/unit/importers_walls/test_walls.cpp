@@ -160,6 +160,24 @@ TEST(WallPlan, RoundPillarIsAnObstacle) {
   expect_quality(result.occupancy);
 }
 
+TEST(WallPlan, LineFromFarAwayIsDefinedBehaviour) {
+  // Fuzz finding (fuzz_wall_plan): a wall whose end lies at x = 1e122 made the cell index
+  // 4.8e119, cast to int (undefined behaviour; the sanitized build aborts on it).
+  const auto plan = write_plan("far", R"svg(<rect data-role="boundary" x="0" y="0" width="24" height="24" fill="none" stroke="black" stroke-width="0.1"/>
+  <line x1="1e122" y1="12" x2="12" y2="12" stroke="black" stroke-width="0.5"/>)svg");
+  const WallPlanRaster raster = read_wall_plan(plan, metres());
+  const OccupancyMap& map = raster.map;
+  const auto cell_at = [&](double x, double y) {  // plan metres, y up
+    const model::Vec2 g = model::Vec2(x, y) - map.origin;
+    return map.at(static_cast<int>(g.x() / map.resolution_m), static_cast<int>(g.y() / map.resolution_m));
+  };
+  // Defined behaviour and the rest of the plan intact. (Whether cells on the wall are occupied
+  // is not asserted: a distance to a segment 1e122 long has no precision left.)
+  EXPECT_EQ(cell_at(6.0, -12.0), Cell::free);  // before its near end
+  EXPECT_EQ(cell_at(18.0, -6.0), Cell::free);
+  EXPECT_EQ(cell_at(0.0, -12.0), Cell::occupied);  // the boundary
+}
+
 TEST(WallPlan, ControlPointsGeoReferenceTheGraph) {
   // The L of LCorridorIsOneCornerNode placed by two control points 20 m apart east-west (about
   // 0.000256 deg of longitude at 30 deg N): the graph is in ENU metres at the first and carries
