@@ -20,7 +20,7 @@ targets=("${tests[@]}")
 [[ $cli == 0 ]] || targets+=(routegraph)
 CXX=${ROUTEGRAPH_ASAN_CXX:-clang++-14} cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
   -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DROUTEGRAPH_SANITIZE=address,undefined \
-  -DROUTEGRAPH_BUILD_BENCH=OFF -DROUTEGRAPH_BUILD_EXAMPLES=OFF >/dev/null
+  -DROUTEGRAPH_BUILD_BENCH=OFF -DROUTEGRAPH_BUILD_EXAMPLES=OFF -DROUTEGRAPH_CLI_TEST_TIMEOUT=300 >/dev/null
 cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
@@ -37,6 +37,6 @@ if [[ $cli != 0 ]]; then
   # localization runs take minutes under ASan and read no hostile input.
   echo "sanitized: corpus.bad-input and the CLI fixtures"
   ctest --test-dir "$build" -L 'cli|corpus' -E 'cli\.(main-job|independent-graphs|levels-chain)$' \
-    -j "$(nproc)" --output-on-failure --timeout 300 || { echo "sanitized: CLI FAILED"; status=1; }
+    -j "$(nproc)" --output-on-failure || { echo "sanitized: CLI FAILED"; status=1; }
 fi
 exit $status

@@ -4,6 +4,8 @@ if(NOT TARGET routegraph)
   return()
 endif()
 find_program(BASH_PROGRAM bash REQUIRED)
+# Seconds per fixture; the sanitized build (scripts/sanitize.sh) runs them several times slower.
+set(ROUTEGRAPH_CLI_TEST_TIMEOUT 60 CACHE STRING "time limit of one CLI fixture test, seconds")
 file(GLOB fixtures LIST_DIRECTORIES true CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*/okay-* ${CMAKE_CURRENT_SOURCE_DIR}/*/fail-*)
 foreach(fixture IN LISTS fixtures)
@@ -15,7 +17,7 @@ foreach(fixture IN LISTS fixtures)
   get_filename_component(command ${command_dir} NAME)
   add_test(NAME cli.${command}.${name}
            COMMAND ${BASH_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/run-fixture.sh $<TARGET_FILE:routegraph> ${fixture})
-  set_tests_properties(cli.${command}.${name} PROPERTIES LABELS cli TIMEOUT 60)
+  set_tests_properties(cli.${command}.${name} PROPERTIES LABELS cli TIMEOUT ${ROUTEGRAPH_CLI_TEST_TIMEOUT})
 endforeach()
 
 # Issue 14: the three-level building through IndoorGML import, validation, every export and back.

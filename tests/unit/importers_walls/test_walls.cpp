@@ -61,7 +61,8 @@ TEST(WallPlan, LCorridorIsOneCornerNode) {
   ASSERT_EQ(graph.corridors.size(), 2u);
   for (const auto& [id, degree] : degrees(graph))
     if (degree == 2) {
-      const auto& corner = *std::find_if(graph.nodes.begin(), graph.nodes.end(), [&](const auto& n) { return n.id == id; });
+      const std::string& corner_id = id;  // clang 14 cannot capture a structured binding
+      const auto& corner = *std::find_if(graph.nodes.begin(), graph.nodes.end(), [&](const auto& n) { return n.id == corner_id; });
       EXPECT_NEAR(corner.position.x(), 19.0, 0.5);
       EXPECT_NEAR(corner.position.y(), -1.0, 0.5);
     }
