@@ -6,8 +6,9 @@
 # through the sanitized binary. Any sanitizer report aborts the process that made it and so
 # fails the test, the case or the fixture (and this script).
 #
-#   ROUTEGRAPH_SANITIZE_CLI=0   only the readers' unit tests (the sanitized CLI build costs
-#                               about N minutes more on a 2-core machine, docs/robustness.md)
+#   ROUTEGRAPH_SANITIZE_CLI=0   only the readers' unit tests (the sanitized CLI build and its
+#                               runs cost about 10 to 15 minutes more on an idle 2-core
+#                               machine, an estimate: docs/robustness.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${ROUTEGRAPH_ASAN_BUILD_DIR:-build-asan}
