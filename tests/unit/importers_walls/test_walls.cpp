@@ -61,7 +61,8 @@ TEST(WallPlan, LCorridorIsOneCornerNode) {
   ASSERT_EQ(graph.corridors.size(), 2u);
   for (const auto& [id, degree] : degrees(graph))
     if (degree == 2) {
-      const auto& corner = *std::find_if(graph.nodes.begin(), graph.nodes.end(), [&](const auto& n) { return n.id == id; });
+      const std::string& corner_id = id;  // clang 14 cannot capture a structured binding
+      const auto& corner = *std::find_if(graph.nodes.begin(), graph.nodes.end(), [&](const auto& n) { return n.id == corner_id; });
       EXPECT_NEAR(corner.position.x(), 19.0, 0.5);
       EXPECT_NEAR(corner.position.y(), -1.0, 0.5);
     }
@@ -158,6 +159,24 @@ TEST(WallPlan, RoundPillarIsAnObstacle) {
   EXPECT_EQ(result.occupancy.free_space[0].holes.size(), 1u);
   for (const auto& [id, degree] : degrees(result.occupancy.graph)) EXPECT_EQ(degree, 2) << id;
   expect_quality(result.occupancy);
+}
+
+TEST(WallPlan, LineFromFarAwayIsDefinedBehaviour) {
+  // Fuzz finding (fuzz_wall_plan): a wall whose end lies at x = 1e122 made the cell index
+  // 4.8e119, cast to int (undefined behaviour; the sanitized build aborts on it).
+  const auto plan = write_plan("far", R"svg(<rect data-role="boundary" x="0" y="0" width="24" height="24" fill="none" stroke="black" stroke-width="0.1"/>
+  <line x1="1e122" y1="12" x2="12" y2="12" stroke="black" stroke-width="0.5"/>)svg");
+  const WallPlanRaster raster = read_wall_plan(plan, metres());
+  const OccupancyMap& map = raster.map;
+  const auto cell_at = [&](double x, double y) {  // plan metres, y up
+    const model::Vec2 g = model::Vec2(x, y) - map.origin;
+    return map.at(static_cast<int>(g.x() / map.resolution_m), static_cast<int>(g.y() / map.resolution_m));
+  };
+  // Defined behaviour and the rest of the plan intact. (Whether cells on the wall are occupied
+  // is not asserted: a distance to a segment 1e122 long has no precision left.)
+  EXPECT_EQ(cell_at(6.0, -12.0), Cell::free);  // before its near end
+  EXPECT_EQ(cell_at(18.0, -6.0), Cell::free);
+  EXPECT_EQ(cell_at(0.0, -12.0), Cell::occupied);  // the boundary
 }
 
 TEST(WallPlan, ControlPointsGeoReferenceTheGraph) {
