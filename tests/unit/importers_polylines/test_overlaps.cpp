@@ -46,9 +46,8 @@ TEST(BuildGraphOverlaps, FanAlongOneLineIsTheLineDrawnOnce) {
   std::vector<double> xs{0.0};
   for (int k = 1; k <= 4000; ++k) xs.insert(xs.end(), {double(k), 0.0});
   const SourceLine cross = make_line("cross", {{2500.5, -5}, {2500.5, 5}});
-  BuildReport report;
-  const auto graph = build_graph({line_through("fan", xs), cross}, keep_all(), &report);
-  const auto once = build_graph({line_through("once", {0.0, 4000.0}), cross}, keep_all());
+  const auto [graph, report] = build_graph({line_through("fan", xs), cross}, keep_all());
+  const auto once = build_graph({line_through("once", {0.0, 4000.0}), cross}, keep_all()).graph;
   EXPECT_EQ(corridors_of(graph), corridors_of(once));
   EXPECT_EQ(graph.nodes.size(), 5u);  // the line's ends, the crossing, the cross's ends
   EXPECT_EQ(report.crossings, 1u);
@@ -57,14 +56,14 @@ TEST(BuildGraphOverlaps, FanAlongOneLineIsTheLineDrawnOnce) {
 
 TEST(BuildGraphOverlaps, OneWayLineKeepsTheDirectionsItWalks) {
   // One-way 0 -> 3 -> 1 -> 4: [0, 1] and [3, 4] are walked forward only, [1, 3] both ways.
-  const auto graph = build_graph({line_through("zigzag", {0, 3, 1, 4}, true)}, keep_all());
+  const auto graph = build_graph({line_through("zigzag", {0, 3, 1, 4}, true)}, keep_all()).graph;
   const auto expected = build_graph({line_through("a", {0, 1}, true), line_through("b", {1, 3}),
-                                     line_through("c", {3, 4}, true)}, keep_all());
+                                     line_through("c", {3, 4}, true)}, keep_all()).graph;
   EXPECT_EQ(corridors_of(graph), corridors_of(expected));
   // Walked against its way outside [start, end]: 2 -> 0 -> 4 -> 3 makes [0, 2] and [3, 4] two-way.
-  const auto out_and_back = build_graph({line_through("out-and-back", {2, 0, 4, 3}, true)}, keep_all());
+  const auto out_and_back = build_graph({line_through("out-and-back", {2, 0, 4, 3}, true)}, keep_all()).graph;
   const auto both = build_graph({line_through("a", {0, 2}), line_through("b", {2, 3}, true), line_through("c", {3, 4})},
-                                keep_all());
+                                keep_all()).graph;
   EXPECT_EQ(corridors_of(out_and_back), corridors_of(both));
   expect_valid(graph);
 }
@@ -75,16 +74,16 @@ TEST(BuildGraphOverlaps, OneWayFanIsTwoWayOutsideItsEnds) {
   std::vector<double> xs{0.0};
   for (int k = 1; k <= 400; ++k) xs.insert(xs.end(), {double(k), 0.0});
   xs.push_back(5.0);
-  const auto graph = build_graph({line_through("fan", xs, true)}, keep_all());
-  const auto expected = build_graph({line_through("a", {0, 5}), line_through("b", {5, 400})}, keep_all());
+  const auto graph = build_graph({line_through("fan", xs, true)}, keep_all()).graph;
+  const auto expected = build_graph({line_through("a", {0, 5}), line_through("b", {5, 400})}, keep_all()).graph;
   EXPECT_EQ(corridors_of(graph), corridors_of(expected));
 }
 
 TEST(BuildGraphOverlaps, RunsEndAtBendsAndTheRestIsUnchanged) {
   // Back and forth along x, then up, then back and forth along y: two runs, joined at (10, 0).
   SourceLine line = make_line("two-runs", {{0, 0}, {10, 0}, {4, 0}, {10, 0}, {10, 8}, {10, 2}, {10, 9}});
-  const auto graph = build_graph({line}, keep_all());
-  const auto expected = build_graph({make_line("once", {{0, 0}, {10, 0}, {10, 9}})}, keep_all());
+  const auto graph = build_graph({line}, keep_all()).graph;
+  const auto expected = build_graph({make_line("once", {{0, 0}, {10, 0}, {10, 9}})}, keep_all()).graph;
   EXPECT_EQ(corridors_of(graph), corridors_of(expected));
   expect_valid(graph);
 }
