@@ -34,23 +34,27 @@ Target parse_target(std::string_view name) {
 
 namespace detail {
 
+std::size_t Indexed::node_index(const std::string& id) const {
+  const auto index = nodes.index_of(id);
+  if (!index) throw ContractError("interop: no node '" + id + "'");
+  return *index;
+}
+
 Indexed index_graph(const model::Graph& graph) {
-  Indexed indexed;
-  indexed.graph = &graph;
-  for (std::size_t i = 0; i < graph.nodes.size(); ++i) indexed.node_index.emplace(graph.nodes[i].id, i);
+  Indexed indexed(graph);
   indexed.polylines.reserve(graph.corridors.size());
   for (const model::Corridor& corridor : graph.corridors) {
-    const auto from = indexed.node_index.find(corridor.from);
-    const auto to = indexed.node_index.find(corridor.to);
-    if (from == indexed.node_index.end() || to == indexed.node_index.end()) {
+    const model::Node* from = indexed.nodes.find(corridor.from);
+    const model::Node* to = indexed.nodes.find(corridor.to);
+    if (!from || !to) {
       indexed.polylines.emplace_back();
       continue;
     }
     std::vector<model::Vec2> line = corridor.geometry;
-    if (line.size() < 2) line = {graph.nodes[from->second].position, graph.nodes[to->second].position};
+    if (line.size() < 2) line = {from->position, to->position};
     // The polyline's ends are the nodes: a geometry that ends elsewhere is drawn to the node.
-    line.front() = graph.nodes[from->second].position;
-    line.back() = graph.nodes[to->second].position;
+    line.front() = from->position;
+    line.back() = to->position;
     indexed.polylines.push_back(std::move(line));
   }
   return indexed;

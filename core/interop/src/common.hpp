@@ -6,14 +6,20 @@
 #include <vector>
 
 #include "routegraph/interop/interop.hpp"
+#include "routegraph/model/node_lookup.hpp"
 
 namespace routegraph::interop::detail {
 
-/// The graph indexed once: node index by id, each corridor's polyline.
+/// The graph indexed once: its nodes by id (the one index of them for every writer), each
+/// corridor's polyline.
 struct Indexed {
-  const model::Graph* graph = nullptr;
-  std::unordered_map<std::string, std::size_t> node_index;
+  explicit Indexed(const model::Graph& g) : graph(&g), nodes(g) {}
+  const model::Graph* graph;
+  model::NodeLookup nodes;
   std::vector<std::vector<model::Vec2>> polylines;  ///< per corridor; empty if a node is missing
+  /// Index in graph->nodes of a node that exists (the writers run after the lint); throws
+  /// ContractError naming the id otherwise.
+  std::size_t node_index(const std::string& id) const;
 };
 Indexed index_graph(const model::Graph& graph);
 

@@ -10,7 +10,6 @@
 
 #include "common.hpp"
 #include "routegraph/geo/local_frame.hpp"
-#include "routegraph/model/node_lookup.hpp"
 
 namespace routegraph::interop::detail {
 namespace {
@@ -80,7 +79,7 @@ struct DirectedEdge {
 std::vector<DirectedEdge> directed_edges(const model::Graph& graph, const Indexed& indexed) {
   std::vector<DirectedEdge> edges;
   for (std::size_t c = 0; c < graph.corridors.size(); ++c) {
-    const auto u = indexed.node_index.at(graph.corridors[c].from), v = indexed.node_index.at(graph.corridors[c].to);
+    const auto u = indexed.node_index(graph.corridors[c].from), v = indexed.node_index(graph.corridors[c].to);
     edges.push_back({u, v, c, false});
     if (!graph.corridors[c].oneway) edges.push_back({v, u, c, true});
   }
@@ -141,8 +140,8 @@ std::string write_graphml(const model::Graph& graph, const GraphmlOptions& optio
   out << data("graph", "crs", projection.crs()) << data("graph", "name", graph.name) << data("graph", "simplified", "True");
   std::vector<std::size_t> degree(graph.nodes.size(), 0);
   for (const model::Corridor& corridor : graph.corridors) {
-    ++degree[indexed.node_index.at(corridor.from)];
-    ++degree[indexed.node_index.at(corridor.to)];
+    ++degree[indexed.node_index(corridor.from)];
+    ++degree[indexed.node_index(corridor.to)];
   }
   for (std::size_t n = 0; n < graph.nodes.size(); ++n) {
     const model::Node& node = graph.nodes[n];
@@ -160,7 +159,6 @@ std::string write_graphml(const model::Graph& graph, const GraphmlOptions& optio
     out << "    </node>\n";
   }
   std::size_t id = 0;
-  const model::NodeLookup lookup(graph);
   for (const DirectedEdge& e : directed_edges(graph, indexed)) {
     const model::Corridor& corridor = graph.corridors[e.corridor];
     std::vector<model::Vec2> line;
@@ -169,7 +167,7 @@ std::string write_graphml(const model::Graph& graph, const GraphmlOptions& optio
     out << "    <edge source=\"" << e.u << "\" target=\"" << e.v << "\" id=\"" << id++ << "\">\n"
         << data("edge", "osmid", std::to_string(e.corridor)) << data("edge", "routegraph_id", corridor.id)
         << data("edge", "oneway", corridor.oneway ? "True" : "False") << data("edge", "reversed", e.reversed ? "True" : "False")
-        << data("edge", "length", number_text(model::corridor_length(lookup, corridor)));
+        << data("edge", "length", number_text(model::corridor_length(indexed.nodes, corridor)));
     if (corridor.width) out << data("edge", "width", number_text(*corridor.width));
     if (corridor.name) out << data("edge", "name", *corridor.name);
     if (corridor.vertical) {
@@ -198,12 +196,11 @@ std::string write_node_link(const model::Graph& graph) {
   }
   Json links = Json::array();
   std::size_t key = 0;  // unique, so that parallel corridors stay apart in the MultiDiGraph
-  const model::NodeLookup lookup(graph);
   for (const DirectedEdge& e : directed_edges(graph, indexed)) {
     const model::Corridor& corridor = graph.corridors[e.corridor];
     Json link{{"source", graph.nodes[e.u].id}, {"target", graph.nodes[e.v].id}, {"key", key++},
               {"routegraph_id", corridor.id}, {"oneway", corridor.oneway}, {"reversed", e.reversed},
-              {"length", model::corridor_length(lookup, corridor)}};
+              {"length", model::corridor_length(indexed.nodes, corridor)}};
     if (corridor.width) link["width"] = *corridor.width;
     if (corridor.name) link["name"] = *corridor.name;
     if (corridor.vertical) {

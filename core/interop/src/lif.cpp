@@ -91,7 +91,7 @@ std::string write_lif(const model::Graph& graph, const LifOptions& options) {
     e["endNodeId"] = end;
     e["vehicleTypeEdgeProperties"] = Json::array({std::move(property)});
     // An edge belongs to its start node's layout; its end may be on another (a level change).
-    const model::Node& from = graph.nodes[indexed.node_index.at(start)];
+    const model::Node& from = graph.nodes[indexed.node_index(start)];
     layouts[layout_of.at(level_of(from, kDefaultLevel))]["edges"].push_back(std::move(e));
   };
   for (std::size_t c = 0; c < graph.corridors.size(); ++c) {

@@ -9,7 +9,6 @@
 #include <set>
 
 #include "common.hpp"
-#include "routegraph/model/node_lookup.hpp"
 
 namespace routegraph::interop {
 namespace {
@@ -79,8 +78,8 @@ std::string write_nav2(const model::Graph& graph, const Nav2Options& options) {
   const Indexed indexed = index_graph(graph);
   std::vector<std::size_t> degree(graph.nodes.size(), 0);
   for (const model::Corridor& corridor : graph.corridors) {
-    ++degree[indexed.node_index.at(corridor.from)];
-    ++degree[indexed.node_index.at(corridor.to)];
+    ++degree[indexed.node_index(corridor.from)];
+    ++degree[indexed.node_index(corridor.to)];
   }
   Json features = Json::array();
   unsigned next_id = 0;
@@ -100,12 +99,12 @@ std::string write_nav2(const model::Graph& graph, const Nav2Options& options) {
     const model::Corridor& corridor = graph.corridors[c];
     const auto& line = indexed.polylines[c];
     std::vector<unsigned>& ids = chain_ids[c];
-    ids.push_back(static_cast<unsigned>(indexed.node_index.at(corridor.from)));
+    ids.push_back(static_cast<unsigned>(indexed.node_index(corridor.from)));
     for (std::size_t k = 1; k + 1 < line.size(); ++k) {
       ids.push_back(next_id);
       features.push_back(point(line[k], options.frame, next_id++, Json{{"routegraph_bend_of", corridor.id}}));
     }
-    ids.push_back(static_cast<unsigned>(indexed.node_index.at(corridor.to)));
+    ids.push_back(static_cast<unsigned>(indexed.node_index(corridor.to)));
   }
   const auto edge = [&](const model::Corridor& corridor, const model::Vec2& a, const model::Vec2& b, unsigned start,
                         unsigned end, double length, bool leaves_junction) {
@@ -126,14 +125,13 @@ std::string write_nav2(const model::Graph& graph, const Nav2Options& options) {
                                           {"coordinates", Json::array({Json::array({{a.x(), a.y()}, {b.x(), b.y()}})})}}},
                             {"properties", std::move(properties)}});
   };
-  const model::NodeLookup lookup(graph);
   for (std::size_t c = 0; c < graph.corridors.size(); ++c) {
     const model::Corridor& corridor = graph.corridors[c];
     const auto& line = indexed.polylines[c];
     const auto& ids = chain_ids[c];
     // The cost is the corridor's length (a measured one, a lift's travel) shared by its segments
     // in proportion to their plan length (equally if it has none).
-    const double plan = model::polyline_length(line), length = model::corridor_length(lookup, corridor);
+    const double plan = model::polyline_length(line), length = model::corridor_length(indexed.nodes, corridor);
     const auto share = [&, plan, length, segments = line.size() - 1](const model::Vec2& a, const model::Vec2& b) {
       return plan > 0.0 ? (b - a).norm() * length / plan : length / static_cast<double>(segments);
     };

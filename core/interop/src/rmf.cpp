@@ -87,7 +87,7 @@ RmfLayout layout_of(const model::Graph& graph) {
   for (const model::Corridor& corridor : graph.corridors) {
     if (!is_lift(corridor)) continue;
     const auto& stops = layout.lift_stops[shaft_of(corridor)];
-    const auto a = where[indexed.node_index.at(corridor.from)], b = where[indexed.node_index.at(corridor.to)];
+    const auto a = where[indexed.node_index(corridor.from)], b = where[indexed.node_index(corridor.to)];
     for (std::size_t k = 1; k < stops.size(); ++k)
       if ((stops[k - 1] == a && stops[k] == b) || (stops[k - 1] == b && stops[k] == a))
         layout.levels[stops[k].first].vertices[stops[k].second].lift_from = corridor.id;
@@ -95,8 +95,8 @@ RmfLayout layout_of(const model::Graph& graph) {
   for (std::size_t c = 0; c < graph.corridors.size(); ++c) {
     const model::Corridor& corridor = graph.corridors[c];
     if (corridor.vertical) continue;  // lifts: the `lift` parameter; stairs, ramps, escalators: not in RMF
-    const auto [level_id, first] = where[indexed.node_index.at(corridor.from)];
-    const std::size_t last = where[indexed.node_index.at(corridor.to)].second;
+    const auto [level_id, first] = where[indexed.node_index(corridor.from)];
+    const std::size_t last = where[indexed.node_index(corridor.to)].second;
     RmfLevel& level = layout.levels[level_id];
     std::vector<std::size_t> chain{first};
     const auto& line = indexed.polylines[c];
@@ -169,8 +169,8 @@ std::vector<LintIssue> lint_rmf(const model::Graph& graph, const RmfOptions& opt
   std::map<std::string, std::vector<const model::Node*>> stops;  // shaft -> nodes
   std::map<std::string, std::string> shaft_of_node;
   for (const model::Corridor& corridor : graph.corridors) {
-    const model::Node& from = graph.nodes[indexed.node_index.at(corridor.from)];
-    const model::Node& to = graph.nodes[indexed.node_index.at(corridor.to)];
+    const model::Node& from = graph.nodes[indexed.node_index(corridor.from)];
+    const model::Node& to = graph.nodes[indexed.node_index(corridor.to)];
     const std::string where = "corridor '" + corridor.id + "'";
     const std::string from_level = level_of(from, kDefaultLevel), to_level = level_of(to, kDefaultLevel);
     if (corridor.vertical && from_level == to_level)

@@ -69,14 +69,20 @@ double corridor_length(const Graph& graph, const Corridor& corridor) {
   return polyline_length(corridor_polyline(graph, corridor));
 }
 
-NodeLookup::NodeLookup(const Graph& graph) {
+NodeLookup::NodeLookup(const Graph& graph) : graph_(&graph) {
   nodes_.reserve(graph.nodes.size());
-  for (const Node& node : graph.nodes) nodes_.emplace(node.id, &node);  // the first of duplicates
+  for (std::size_t i = 0; i < graph.nodes.size(); ++i) nodes_.emplace(graph.nodes[i].id, i);  // the first of duplicates
+}
+
+std::optional<std::size_t> NodeLookup::index_of(std::string_view id) const {
+  const auto it = nodes_.find(id);
+  if (it == nodes_.end()) return std::nullopt;
+  return it->second;
 }
 
 const Node* NodeLookup::find(std::string_view id) const {
-  const auto it = nodes_.find(id);
-  return it == nodes_.end() ? nullptr : it->second;
+  const auto index = index_of(id);
+  return index ? &graph_->nodes[*index] : nullptr;
 }
 
 std::vector<Vec2> corridor_polyline(const NodeLookup& nodes, const Corridor& corridor) {

@@ -99,16 +99,8 @@ std::size_t node_crossings_per_level(model::Graph& graph) {
     };
     std::vector<Cut> cuts;
     for (const Split& split : it->second) {
-      double best = INFINITY, at = 0.0, run = 0.0;
-      std::size_t segment = 0;
-      for (std::size_t k = 0; k + 1 < line.size(); ++k) {
-        const double t = model::project_param(split.point, line[k], line[k + 1]);
-        const double length = (line[k + 1] - line[k]).norm();
-        const double d = (line[k] + t * (line[k + 1] - line[k]) - split.point).norm();
-        if (d < best) best = d, at = run + t * length, segment = k;
-        run += length;
-      }
-      cuts.push_back({at, segment, split});
+      const model::PolylinePoint nearest = model::nearest_on_polyline(split.point, line);
+      cuts.push_back({nearest.offset, nearest.segment, split});
     }
     std::sort(cuts.begin(), cuts.end(), [](const Cut& a, const Cut& b) { return a.s < b.s; });
     std::string start = c.from;

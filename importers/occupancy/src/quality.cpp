@@ -6,6 +6,7 @@
 
 #include "internal.hpp"
 #include "routegraph/model/disjoint_sets.hpp"
+#include "routegraph/model/node_lookup.hpp"
 
 namespace routegraph::importers::occupancy_detail {
 namespace {
@@ -161,12 +162,11 @@ QualityReport assess_quality(const model::Graph& graph, const OccupancyMap& map,
   report.band_free_share = total_length > 0 ? band_length / total_length : 0.0;
   if (graph.corridors.empty()) report.worst_free_share = 0.0;
 
-  std::unordered_map<std::string, std::size_t> node_index;
-  for (std::size_t i = 0; i < graph.nodes.size(); ++i) node_index.emplace(graph.nodes[i].id, i);
+  const model::NodeLookup nodes(graph);
   model::DisjointSets components(graph.nodes.size());
   for (const model::Corridor& corridor : graph.corridors) {
-    const auto from = node_index.find(corridor.from), to = node_index.find(corridor.to);
-    if (from != node_index.end() && to != node_index.end()) components.unite(from->second, to->second);
+    const auto from = nodes.index_of(corridor.from), to = nodes.index_of(corridor.to);
+    if (from && to) components.unite(*from, *to);
   }
   for (std::size_t i = 0; i < graph.nodes.size(); ++i) report.components += components.find(i) == i;
   report.connected = report.components == 1;

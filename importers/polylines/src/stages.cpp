@@ -11,6 +11,7 @@
 
 #include "internal.hpp"
 #include "routegraph/error.hpp"
+#include "routegraph/model/node_lookup.hpp"
 
 namespace routegraph::importers {
 namespace {
@@ -34,11 +35,9 @@ constexpr int kFixedLayers = 1 << 30;
 
 Working to_work(const model::Graph& graph, const StageHints& hints) {
   Working w;
-  std::unordered_map<std::string, std::uint32_t> index;
-  index.reserve(graph.nodes.size());
+  const model::NodeLookup index(graph);  // the first node of a duplicated id, as before
   for (std::uint32_t n = 0; n < graph.nodes.size(); ++n) {
     const model::Node& node = graph.nodes[n];
-    index.try_emplace(node.id, n);
     WorkNode work;
     work.position = node.position;
     work.level = w.strings.intern(node.level);
@@ -49,13 +48,13 @@ Working to_work(const model::Graph& graph, const StageHints& hints) {
   w.isolated.assign(graph.nodes.size(), 1);
   for (std::uint32_t c = 0; c < graph.corridors.size(); ++c) {
     const model::Corridor& corridor = graph.corridors[c];
-    const auto from = index.find(corridor.from), to = index.find(corridor.to);
-    if (from == index.end() || to == index.end())
+    const auto from = index.index_of(corridor.from), to = index.index_of(corridor.to);
+    if (!from || !to)
       throw ContractError("stage: corridor '" + corridor.id + "' refers to missing node '" +
-                          (from == index.end() ? corridor.from : corridor.to) + "'");
+                          (!from ? corridor.from : corridor.to) + "'");
     WorkCorridor work;
-    work.from = from->second;
-    work.to = to->second;
+    work.from = static_cast<std::uint32_t>(*from);
+    work.to = static_cast<std::uint32_t>(*to);
     work.attributes.forward = true;
     work.attributes.backward = !corridor.oneway;
     work.attributes.width = corridor.width;
