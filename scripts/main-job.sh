@@ -48,7 +48,9 @@ trap 'rm -f "$tmp_report"' EXIT
     echo "## A real building: MIT CSAIL"
     echo
     echo "Graph imported from the corrected trajectory, validated, then the robot's recorded raw"
-    echo "odometry (mit-csail.clf) localized on it and scored against the corrected poses:"
+    echo "odometry (mit-csail.clf) localized on it and scored against the corrected poses. This is a"
+    echo "baseline, not evidence: the graph comes from the same recording as the drive. The graph a"
+    echo "user would have follows below."
     echo
     echo '```'
     "$rg" import trajectory "$drives/csail-corrected.log.gz" -o "$out/csail-imported.rgx" --name csail | tail -n 4
@@ -60,8 +62,21 @@ trap 'rm -f "$tmp_report"' EXIT
     echo
     echo "Results: [csail-check.json](csail-check.json); error over time: [csail-error.svg](csail-error.svg);"
     echo "map: [csail-map.svg](csail-map.svg); where the graph alone is ambiguous:"
-    echo "[csail-localizability.svg](csail-localizability.svg). docs/evaluation.md has all buildings."
+    echo "[csail-localizability.svg](csail-localizability.svg)."
     echo
+    if [ -f graphs/csail-authored.rgx ]; then
+      echo "The same drive on a graph drawn by hand over the building's map (graphs/csail-authored.rgx,"
+      echo "graphs/README.md), as a user would have it:"
+      echo
+      echo '```'
+      "$rg" check graphs/csail-authored.rgx "$drives/mit-csail.clf" --truth "$drives/csail-corrected.log.gz" \
+            --pair scans --json "$out/csail-authored-check.json" --svg "$out/csail-authored-error.svg" || true
+      echo '```'
+      echo
+      echo "Results: [csail-authored-check.json](csail-authored-check.json); error over time:"
+      echo "[csail-authored-error.svg](csail-authored-error.svg). docs/evaluation.md has all buildings and graph origins."
+      echo
+    fi
   fi
   if [ -f "$data/maps/gdc-2.yaml" ]; then
     echo "## A floor plan: the GDC floor's occupancy-grid map"
