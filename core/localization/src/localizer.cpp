@@ -28,6 +28,7 @@ class RouteLocalizer::Collector {
   explicit Collector(std::vector<std::uint32_t>& slot) : slot_(slot) {}
   void offer(JunctionIndex j, double weight, double entry, bool entry_known) {
     if (!(weight > 0.0)) return;
+    best_ = std::max(best_, weight);
     std::uint32_t& s = slot_[j];
     if (s == kNone) {
       s = static_cast<std::uint32_t>(items_.size());
@@ -40,8 +41,11 @@ class RouteLocalizer::Collector {
     for (const auto& h : items_) slot_[h.junction] = kNone;
     return {std::move(items_), background};
   }
+  // The largest weight offered so far: a lower bound of the best hypothesis after finish().
+  double best() const { return best_; }
 
  private:
+  double best_ = 0.0;
   std::vector<std::uint32_t>& slot_;
   std::vector<RouteLocalizer::Hypothesis> items_;
 };
@@ -214,8 +218,12 @@ void RouteLocalizer::propagate(const Belief& from, const Step& corner, double ne
     walk(h.junction, h.entry + corner.before_m, h.weight, h.entry_known, options_.length_slack_m, kMaxPassed,
          transitions);
 
-  // The uniform background: the robot may have been anywhere before this corner.
-  if (from.background > 0.0) {
+  // The uniform background: the robot may have been anywhere before this corner. Its candidates
+  // weigh at most from.background (every fit is at most 1); normalise() prunes every weight at or
+  // below prune_ratio times the best, so when the hypotheses so far already put that bound above
+  // from.background none of them could survive, and the sweep, linear in the junctions, is
+  // skipped (the usual case once converged). Exact: the belief is the same with or without it.
+  if (from.background > 0.0 && from.background > out.best() * options_.prune_ratio) {
     const auto junctions = topology_.junctions();
     for (JunctionIndex k = 0; k < junctions.size(); ++k) {
       const model::Junction& junction = junctions[k];
