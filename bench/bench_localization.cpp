@@ -216,7 +216,8 @@ void BM_LocalizeGridWalk(benchmark::State& state) {
   const auto& samples = scenario.drive.samples;
   constexpr std::size_t kWindow = 312;  // 10 s at 31.25 Hz
   double total = 0.0, worst = std::numeric_limits<double>::infinity(), converged_cpu = 0.0;
-  std::size_t converged_samples = 0, confident = 0, most_active = 0;
+  std::size_t converged_samples = 0, confident = 0, most_active = 0, converged_windows = 0;
+  double converged_active = 0.0;
   for (auto _ : state) {
     localization::RouteLocalizer localizer(*scenario.topology);
     bool converged = false;
@@ -240,6 +241,8 @@ void BM_LocalizeGridWalk(benchmark::State& state) {
       if (converged) {
         converged_cpu += cpu;
         converged_samples += end - start;
+        converged_active += static_cast<double>(localizer.active_hypotheses());
+        ++converged_windows;
       }
       converged = converged || confident_in_window;
       most_active = std::max(most_active, localizer.active_hypotheses());
@@ -255,11 +258,15 @@ void BM_LocalizeGridWalk(benchmark::State& state) {
   state.counters["worst_10s_x_realtime"] = worst;
   state.counters["converged_x_realtime"] =
       converged_cpu > 0.0 ? static_cast<double>(converged_samples) / kRobotRateHz / converged_cpu : 0.0;
+  // Hypotheses at the end of the windows once converged (mean): what the per-sample work scales with.
+  state.counters["converged_active_hyp"] =
+      converged_windows > 0 ? converged_active / static_cast<double>(converged_windows) : 0.0;
 }
 BENCHMARK(BM_LocalizeGridWalk)
     ->ArgNames({"side", "jitter_dm", "metres"})
     ->Args({30, 0, 2000})
     ->Args({30, 30, 2000})
+    ->Args({100, 30, 600})
     ->Args({300, 30, 600})
     ->Args({300, 0, 300})
     ->Iterations(1)
