@@ -6,6 +6,8 @@
 #include <limits>
 
 #include "internal.hpp"
+#include "routegraph/error.hpp"
+#include "routegraph/model/disjoint_sets.hpp"
 
 namespace routegraph::importers::occupancy_detail {
 namespace {
@@ -17,36 +19,88 @@ std::vector<int> label_components(const FreeGrid& grid, std::uint8_t value, bool
                                   std::vector<std::size_t>& sizes, std::vector<bool>& touches_border) {
   const int w = grid.width, h = grid.height;
   std::vector<int> label(grid.free.size(), -1);
-  std::vector<std::size_t> stack;
   sizes.clear();
   touches_border.clear();
+  const auto open = [&](int c, int r) {
+    const std::size_t cell = static_cast<std::size_t>(r) * w + c;
+    return grid.free[cell] == value && label[cell] < 0;
+  };
+  // Scanline fill: the stack holds one seed per run of cells still to fill, not one per cell
+  // (a per-cell stack took up to 4 bytes per cell of the largest component).
+  std::vector<std::array<int, 2>> seeds;  // column, row
   for (std::size_t start = 0; start < grid.free.size(); ++start) {
     if (grid.free[start] != value || label[start] >= 0) continue;
     const int id = static_cast<int>(sizes.size());
     sizes.push_back(0);
     touches_border.push_back(false);
-    label[start] = id;
-    stack.push_back(start);
-    while (!stack.empty()) {
-      const std::size_t cell = stack.back();
-      stack.pop_back();
-      ++sizes[id];
-      const int c = static_cast<int>(cell % w), r = static_cast<int>(cell / w);
-      if (c == 0 || r == 0 || c == w - 1 || r == h - 1) touches_border[id] = true;
-      for (int dr = -1; dr <= 1; ++dr)
-        for (int dc = -1; dc <= 1; ++dc) {
-          if ((dr == 0 && dc == 0) || (!eight_connected && dr != 0 && dc != 0)) continue;
-          const int nc = c + dc, nr = r + dr;
-          if (nc < 0 || nr < 0 || nc >= w || nr >= h) continue;
-          const std::size_t next = static_cast<std::size_t>(nr) * w + nc;
-          if (grid.free[next] == value && label[next] < 0) {
-            label[next] = id;
-            stack.push_back(next);
-          }
-        }
+    seeds.push_back({static_cast<int>(start % w), static_cast<int>(start / w)});
+    while (!seeds.empty()) {
+      const auto [seed_c, r] = seeds.back();
+      seeds.pop_back();
+      if (!open(seed_c, r)) continue;
+      int left = seed_c, right = seed_c;
+      while (left > 0 && open(left - 1, r)) --left;
+      while (right < w - 1 && open(right + 1, r)) ++right;
+      const std::size_t row = static_cast<std::size_t>(r) * w;
+      for (int c = left; c <= right; ++c) label[row + c] = id;
+      sizes[id] += static_cast<std::size_t>(right - left + 1);
+      if (r == 0 || r == h - 1 || left == 0 || right == w - 1) touches_border[id] = true;
+      // Seeds in the rows below and above: one per run of open cells beside this run (one
+      // column further on each side when diagonal neighbours count).
+      const int from = eight_connected ? std::max(0, left - 1) : left;
+      const int to = eight_connected ? std::min(w - 1, right + 1) : right;
+      for (const int nr : {r - 1, r + 1}) {
+        if (nr < 0 || nr >= h) continue;
+        for (int c = from; c <= to; ++c)
+          if (open(c, nr) && (c == from || !open(c - 1, nr))) seeds.push_back({c, nr});
+      }
     }
   }
   return label;
+}
+
+// The 4-connected free component of each of `cells` (free cells), numbered like
+// label_components(grid, 1, false, ...) numbers them (by their first cell in index order), from
+// the runs of free cells in each row and union-find over runs that touch: memory per run, not
+// per cell.
+std::vector<int> free_components_of(const FreeGrid& grid, const std::vector<std::int64_t>& cells) {
+  struct Run { int first, last; };  // columns, inclusive
+  std::vector<Run> runs;
+  std::vector<std::size_t> row_start(static_cast<std::size_t>(grid.height) + 1, 0);
+  for (int r = 0; r < grid.height; ++r) {
+    row_start[r] = runs.size();
+    for (int c = 0; c < grid.width;) {
+      if (!grid.is_free(c, r)) { ++c; continue; }
+      const int first = c;
+      while (c < grid.width && grid.is_free(c, r)) ++c;
+      runs.push_back({first, c - 1});
+    }
+  }
+  row_start[grid.height] = runs.size();
+  model::DisjointSets sets(runs.size());
+  for (int r = 1; r < grid.height; ++r) {  // runs of rows r - 1 and r that share a column
+    std::size_t a = row_start[r - 1], b = row_start[r];
+    while (a < row_start[r] && b < row_start[r + 1]) {
+      if (runs[a].last >= runs[b].first && runs[b].last >= runs[a].first) sets.unite_lowest(a, b);
+      if (runs[a].last < runs[b].last) ++a;
+      else ++b;
+    }
+  }
+  std::vector<int> id_of_root(runs.size(), -1);
+  int next_id = 0;
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    if (sets.find(i) == i) id_of_root[i] = next_id++;  // a component's lowest run comes first
+  std::vector<int> result;
+  result.reserve(cells.size());
+  for (const std::int64_t cell : cells) {
+    const int r = static_cast<int>(cell / grid.width), c = static_cast<int>(cell % grid.width);
+    const auto begin = runs.begin() + static_cast<std::ptrdiff_t>(row_start[r]);
+    const auto end = runs.begin() + static_cast<std::ptrdiff_t>(row_start[r + 1]);
+    const auto run = std::partition_point(begin, end, [&](const Run& x) { return x.last < c; });
+    if (run == end || run->first > c) throw ContractError("free_components_of: cell is not free");
+    result.push_back(id_of_root[sets.find(static_cast<std::size_t>(run - runs.begin()))]);
+  }
+  return result;
 }
 
 // Felzenszwalb-Huttenlocher 1-D squared distance transform of f (n samples) into d.
@@ -152,14 +206,15 @@ std::vector<float> clearance_field(const FreeGrid& grid) {
     distance_1d(f, w, d, v, z);
     for (int c = 0; c < w; ++c) squared[static_cast<std::size_t>(r) * w + c] = d[c];
   }
-  std::vector<float> clearance(grid.free.size(), 0.0f);
+  // Written over the padded field, front to back (cell (c, r) moves from index (r + 1) * w + c + 1
+  // down to r * width + c, never onto a value still to be read): no second array of the map's size.
   const float cell = static_cast<float>(grid.resolution_m);
   for (int r = 0; r < grid.height; ++r)
     for (int c = 0; c < grid.width; ++c)
-      if (grid.is_free(c, r))
-        clearance[static_cast<std::size_t>(r) * grid.width + c] =
-            (std::sqrt(squared[static_cast<std::size_t>(r + 1) * w + c + 1]) - 0.5f) * cell;
-  return clearance;
+      squared[static_cast<std::size_t>(r) * grid.width + c] =
+          grid.is_free(c, r) ? (std::sqrt(squared[static_cast<std::size_t>(r + 1) * w + c + 1]) - 0.5f) * cell : 0.0f;
+  squared.resize(grid.free.size());
+  return squared;
 }
 
 std::size_t erode(FreeGrid& grid, const std::vector<float>& clearance, double radius_m) {
@@ -180,9 +235,14 @@ std::vector<TracedRing> trace_rings(const FreeGrid& grid) {
   const int pw = grid.width + 1;  // lattice edges per row (horizontal: between c and c+1)
   auto horizontal = [&](int c, int r) { return 2 * (static_cast<std::int64_t>(r + 1) * (pw + 1) + (c + 1)); };
   auto vertical = [&](int c, int r) { return horizontal(c, r) + 1; };
-  const std::int64_t crossings = 2 * static_cast<std::int64_t>(grid.height + 2) * (pw + 1) + 2;
-  std::vector<std::int64_t> next(crossings, -1);
-  std::vector<int> free_cell_of(crossings, -1);  // a free cell beside the crossing's segment
+  // Only crossings on the boundary of free space have a successor: kept as a sorted list of
+  // links (a few per boundary cell), not as arrays over every lattice edge (which took about 26
+  // bytes per map cell and were the import's peak memory).
+  struct Link {
+    std::int64_t from, to;
+    std::int64_t free_cell;  // a free cell beside the crossing's segment
+  };
+  std::vector<Link> links;
 
   for (int r = -1; r < grid.height; ++r)
     for (int c = -1; c < grid.width; ++c) {
@@ -196,8 +256,7 @@ std::vector<TracedRing> trace_rings(const FreeGrid& grid) {
       // The cases below list each segment clockwise around free space; link() reverses it so
       // that free space is on the left (outer boundaries counter-clockwise).
       auto link = [&](std::int64_t to, std::int64_t from, int free_c, int free_r) {
-        next[from] = to;
-        free_cell_of[from] = free_r * grid.width + free_c;
+        links.push_back({from, to, static_cast<std::int64_t>(free_r) * grid.width + free_c});
       };
       if (count == 2 && bl == tr) {  // saddle: cut off each free corner separately
         if (bl) {
@@ -230,11 +289,13 @@ std::vector<TracedRing> trace_rings(const FreeGrid& grid) {
       }
     }
 
-  const auto component = [&] {
-    std::vector<std::size_t> s;
-    std::vector<bool> b;
-    return label_components(grid, 1, false, s, b);
-  }();
+  // Every crossing has one successor (it is the "from" of exactly one block's segment).
+  std::sort(links.begin(), links.end(), [](const Link& a, const Link& b) { return a.from < b.from; });
+  const auto successor = [&](std::int64_t id) {
+    const auto it = std::lower_bound(links.begin(), links.end(), id,
+                                     [](const Link& l, std::int64_t v) { return l.from < v; });
+    return it != links.end() && it->from == id ? static_cast<std::size_t>(it - links.begin()) : links.size();
+  };
 
   // Half-cell integer coordinates of a crossing.
   auto point_of = [&](std::int64_t id) -> std::array<std::int64_t, 2> {
@@ -245,15 +306,16 @@ std::vector<TracedRing> trace_rings(const FreeGrid& grid) {
   };
 
   std::vector<TracedRing> rings;
-  std::vector<std::uint8_t> visited(crossings, 0);
+  std::vector<std::int64_t> ring_cell;  // per ring: a free cell beside its first crossing
+  std::vector<std::uint8_t> visited(links.size(), 0);
   const double half = grid.resolution_m / 2.0;
   std::vector<std::array<std::int64_t, 2>> loop;
-  for (std::int64_t start = 0; start < crossings; ++start) {
-    if (next[start] < 0 || visited[start]) continue;
+  for (std::size_t start = 0; start < links.size(); ++start) {
+    if (visited[start]) continue;
     loop.clear();
-    for (std::int64_t id = start; !visited[id]; id = next[id]) {
-      visited[id] = 1;
-      loop.push_back(point_of(id));
+    for (std::size_t i = start; i < links.size() && !visited[i]; i = successor(links[i].to)) {
+      visited[i] = 1;
+      loop.push_back(point_of(links[i].from));
     }
     // Drop vertices on straight runs (exact: integer cross product).
     TracedRing ring;
@@ -268,9 +330,11 @@ std::vector<TracedRing> trace_rings(const FreeGrid& grid) {
         ring.points.emplace_back(b[0] * half, b[1] * half);
     }
     ring.outer = twice_area > 0.0;
-    ring.component = component[free_cell_of[start]];
+    ring_cell.push_back(links[start].free_cell);
     rings.push_back(std::move(ring));
   }
+  const std::vector<int> component = free_components_of(grid, ring_cell);
+  for (std::size_t i = 0; i < rings.size(); ++i) rings[i].component = component[i];
   return rings;
 }
 

@@ -123,6 +123,44 @@ TEST(OccupancyImport, RobotRadiusNarrowsWidthsAndSpeckleIsIgnored) {
   EXPECT_GT(eroded.stats.eroded_cells, 0u);
 }
 
+TEST(OccupancyImport, ObstaclesConnectDiagonallyAndFreeSpaceDoesNot) {
+  // Two 2 x 2-cell obstacles in a corridor touching only at a corner are one island (obstacles
+  // are 8-connected); two 2 x 2-cell free specks in the wall touching only at a corner are two
+  // (free space is 4-connected).
+  MapWriter writer(30, 10);
+  writer.carve(2, 4, 28, 6).carve(5.0, 5.0, 5.1, 5.1, 0).carve(5.1, 5.1, 5.2, 5.2, 0);
+  writer.carve(10.0, 1.0, 10.1, 1.1).carve(10.1, 1.1, 10.2, 1.2);
+  const OccupancyImport result = import_occupancy(writer.write("diagonal-touch"));
+  EXPECT_EQ(result.stats.obstacle_islands_filled, 1u);
+  EXPECT_EQ(result.stats.speckle_free_components, 2u);
+  ASSERT_EQ(result.graph.corridors.size(), 1u);
+}
+
+TEST(OccupancyImport, HolesBelongToTheirOwnFreeRegion) {
+  // Left: a room around a 4 x 2 m block (one hole); right: a comb of five teeth joined at the
+  // bottom, whose rows cross the free space up to five times (one region, no hole).
+  MapWriter writer(40, 12);
+  writer.carve(1, 1, 13, 11).carve(5, 5, 9, 7, 0);
+  writer.carve(16, 1, 38, 3);
+  for (int tooth = 0; tooth < 5; ++tooth) writer.carve(16 + 4.5 * tooth, 1, 18 + 4.5 * tooth, 11);
+  const OccupancyImport result = import_occupancy(writer.write("regions"));
+  ASSERT_EQ(result.free_space.size(), 2u);
+  for (const FreeSpacePolygon& polygon : result.free_space) {
+    double min_x = 1e9;
+    for (const model::Vec2& p : polygon.outer) min_x = std::min(min_x, p.x());
+    if (min_x < 10.0) {
+      ASSERT_EQ(polygon.holes.size(), 1u);
+      for (const model::Vec2& p : polygon.holes[0]) {
+        EXPECT_GE(p.x(), 4.9);
+        EXPECT_LE(p.x(), 9.1);
+      }
+    } else {
+      EXPECT_TRUE(polygon.holes.empty());
+    }
+  }
+  EXPECT_FALSE(validation::validate(result.graph).has_errors());
+}
+
 TEST(OccupancyImport, WidthIsCappedWhereTheBandWouldLeaveFreeSpace) {
   // A 3 m corridor pinched to 1.5 m for 4 m of its 26 m: one straight skeleton chain whose
   // median clearance is 1.5 m. Its band must not cross the pinch's walls.
