@@ -39,29 +39,55 @@ bool allows(const Edge& edge, std::uint32_t from) { return from == edge.a ? edge
 
 std::uint32_t other_end(const Edge& edge, std::uint32_t v) { return v == edge.a ? edge.b : edge.a; }
 
-std::vector<Edge> make_edges(const std::vector<CleanLine>& lines, const Noded& noded) {
+// The edges; piece_edges[o][i]: the edge of piece i of carrier o (noded.overlaps), whose lines
+// are not listed in the edge (build_corridors adds them to the chains: add_overlap_lines).
+std::vector<Edge> make_edges(const std::vector<CleanLine>& lines, const Noded& noded,
+                             std::vector<std::vector<std::uint32_t>>& piece_edges) {
   std::vector<Edge> edges;
   std::unordered_map<std::uint64_t, std::uint32_t> index;
+  // What a line (or a carrier's spans) gives the edge u - v: `piece` drawn from u to v.
+  auto add = [&](std::uint32_t u, std::uint32_t v, const Attributes& piece) -> Edge& {
+    const std::uint64_t key = (std::uint64_t(std::min(u, v)) << 32) | std::max(u, v);
+    auto [it, added] = index.try_emplace(key, static_cast<std::uint32_t>(edges.size()));
+    if (added) {
+      Edge edge{u, v, {}, {}};
+      edge.attributes.forward = edge.attributes.backward = false;
+      edges.push_back(std::move(edge));
+    }
+    Edge& edge = edges[it->second];
+    Attributes& attributes = edge.attributes;
+    if (u == edge.a ? piece.forward : piece.backward) attributes.forward = true;
+    if (u == edge.a ? piece.backward : piece.forward) attributes.backward = true;
+    if (piece.width && (!attributes.width || *piece.width > *attributes.width)) attributes.width = piece.width;
+    if (!attributes.name) attributes.name = piece.name;
+    if (!attributes.level) attributes.level = piece.level;
+    attributes.layer = piece.layer;  // pieces of one edge share their vertices, hence their layer
+    return edge;
+  };
   for (std::uint32_t l = 0; l < lines.size(); ++l) {
     const auto& sequence = noded.sequences[l];
-    for (std::size_t k = 0; k + 1 < sequence.size(); ++k) {
-      const std::uint32_t u = sequence[k], v = sequence[k + 1];
-      const std::uint64_t key = (std::uint64_t(std::min(u, v)) << 32) | std::max(u, v);
-      auto [it, added] = index.try_emplace(key, static_cast<std::uint32_t>(edges.size()));
-      if (added) {
-        Edge edge{u, v, {}, {}};
-        edge.attributes.forward = edge.attributes.backward = false;
-        edges.push_back(std::move(edge));
-      }
-      Edge& edge = edges[it->second];
-      Attributes& attributes = edge.attributes;
-      if (!lines[l].oneway || u == edge.a) attributes.forward = true;
-      if (!lines[l].oneway || u == edge.b) attributes.backward = true;
-      if (lines[l].width && (!attributes.width || *lines[l].width > *attributes.width)) attributes.width = lines[l].width;
-      if (!attributes.name) attributes.name = lines[l].name;
-      if (!attributes.level) attributes.level = lines[l].level;
-      attributes.layer = lines[l].layer;  // pieces of one edge share their vertices, hence their layer
+    Attributes piece;
+    piece.forward = true;
+    piece.backward = !lines[l].oneway;
+    piece.width = lines[l].width;
+    piece.name = lines[l].name;
+    piece.level = lines[l].level;
+    piece.layer = lines[l].layer;
+    const std::vector<std::uint32_t>* spans = l < noded.span_steps.size() ? &noded.span_steps[l] : nullptr;
+    for (std::uint32_t k = 0; k + 1 < sequence.size(); ++k) {
+      if (spans && std::binary_search(spans->begin(), spans->end(), k)) continue;  // a carrier's pieces
+      Edge& edge = add(sequence[k], sequence[k + 1], piece);
       if (edge.lines.empty() || edge.lines.back() != l) edge.lines.push_back(l);
+    }
+  }
+  piece_edges.assign(noded.overlaps.size(), {});
+  for (std::size_t o = 0; o < noded.overlaps.size(); ++o) {
+    const OverlapSpans& overlap = noded.overlaps[o];
+    const std::vector<Attributes> pieces = piece_attributes(overlap, lines);
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      add(overlap.vertices[i], overlap.vertices[i + 1], pieces[i]);
+      piece_edges[o].push_back(index.at((std::uint64_t(std::min(overlap.vertices[i], overlap.vertices[i + 1])) << 32) |
+                                        std::max(overlap.vertices[i], overlap.vertices[i + 1])));
     }
   }
   for (Edge& edge : edges) {
@@ -185,13 +211,28 @@ void emit_corridors(const Chain& chain, const std::vector<std::size_t>& splits, 
 
 WorkGraph build_corridors(const std::vector<CleanLine>& lines, const Noded& noded, const BuildOptions& options,
                           std::size_t& bends, bool& crossings_left) {
-  const std::vector<Edge> edges = make_edges(lines, noded);
+  std::vector<std::vector<std::uint32_t>> piece_edges;
+  const std::vector<Edge> edges = make_edges(lines, noded, piece_edges);
   std::vector<Chain> chains = make_chains(edges, noded.positions.size(), options.straighten_tolerance_m);
-  for (Chain& chain : chains) {  // directions relative to the chain, provenance from all its edges
+  std::vector<std::vector<std::uint32_t>> overlap_lines;  // per chain: the lines of its carriers' pieces
+  if (!noded.overlaps.empty()) {
+    std::vector<std::uint32_t> chain_of_edge(edges.size());
+    for (std::uint32_t c = 0; c < chains.size(); ++c)
+      for (std::uint32_t e : chains[c].edges) chain_of_edge[e] = c;
+    overlap_lines.resize(chains.size());
+    for (std::size_t o = 0; o < noded.overlaps.size(); ++o) {
+      std::vector<std::uint32_t> chain_of_piece;
+      for (std::uint32_t e : piece_edges[o]) chain_of_piece.push_back(chain_of_edge[e]);
+      add_overlap_lines(noded.overlaps[o], chain_of_piece, overlap_lines);
+    }
+  }
+  for (std::size_t c = 0; c < chains.size(); ++c) {  // directions relative to the chain, provenance from all its edges
+    Chain& chain = chains[c];
     const Edge& first = edges[chain.edges.front()];
     chain.attributes.forward = allows(first, chain.vertices[0]);
     chain.attributes.backward = allows(first, chain.vertices[1]);
     for (std::uint32_t e : chain.edges) chain.lines.insert(chain.lines.end(), edges[e].lines.begin(), edges[e].lines.end());
+    if (!overlap_lines.empty()) chain.lines.insert(chain.lines.end(), overlap_lines[c].begin(), overlap_lines[c].end());
     std::sort(chain.lines.begin(), chain.lines.end());
     chain.lines.erase(std::unique(chain.lines.begin(), chain.lines.end()), chain.lines.end());
   }
@@ -243,6 +284,11 @@ WorkGraph build_corridors(const std::vector<CleanLine>& lines, const Noded& node
     for (std::uint32_t v : noded.sequences[l]) {
       if (!seen[v]) seen[v] = 1, graph.nodes[v].rank = rank++;
       if (!graph.nodes[v].level) graph.nodes[v].level = lines[l].level;
+    }
+  for (const OverlapSpans& overlap : noded.overlaps)  // the vertices inside spans: after every line's
+    for (std::uint32_t v : overlap.vertices) {
+      if (!seen[v]) seen[v] = 1, graph.nodes[v].rank = rank++;
+      if (!graph.nodes[v].level) graph.nodes[v].level = overlap.level;
     }
   bends = 0;
   for (std::size_t c = 0; c < chains.size(); ++c) {

@@ -62,13 +62,50 @@ struct Attributes {
   }
 };
 
+/// Segments of any lines that lie along one straight line (within 1e-7 m) and overlap each
+/// other, not all copies of one piece (overlaps.cpp): noded as one carrier polyline.
+struct CollinearOverlap {
+  std::vector<Vec2> points;                                      // the carrier: members' ends sorted along the line
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> members;  // (line, segment index), sorted
+  int level = 0, layer = 0;                                      // of every member
+};
+/// Every such set of segments, in O(n log n) for n segments (sorted by direction, offset and
+/// position along the line). Lines along a direction of about 7.07 degrees (mod 180) may not
+/// be grouped (they are then noded pairwise, as other overlaps).
+std::vector<CollinearOverlap> find_collinear_overlaps(const std::vector<CleanLine>& lines);
+
+/// A member segment after noding: it covers pieces [lo, hi) of its carrier's vertices.
+struct Span {
+  std::uint32_t line = 0, lo = 0, hi = 0;
+  bool ascending = true;  // drawn along the carrier's vertex order
+};
+/// A carrier after noding: its vertex ids in order (crossings and snaps inserted), the spans.
+struct OverlapSpans {
+  std::vector<std::uint32_t> vertices;
+  std::vector<Span> spans;
+  int level = 0, layer = 0;
+};
+
 /// Lines after noding: every shared vertex, crossing and snap point is a common vertex id.
 struct Noded {
   std::vector<Vec2> positions;                      // per vertex id, metres
   std::vector<std::vector<std::uint32_t>> sequences;// per clean line: its vertex ids in order
+  /// Per clean line: the indices k (sorted) of the steps sequence[k] -> sequence[k + 1] that
+  /// are spans of a carrier; their edges are the carrier's pieces in `overlaps`.
+  std::vector<std::vector<std::uint32_t>> span_steps;
+  std::vector<OverlapSpans> overlaps;
   std::size_t crossings = 0;
   std::size_t snapped_ends = 0;
 };
+
+/// Per piece of a carrier, the attributes its spans give it, by make_edges' rule for an edge
+/// shared by lines: two-way if a span is, else the directions of its one-way spans; the largest
+/// width; the name and level of the first line (lowest index) that has one. O(S log S).
+std::vector<Attributes> piece_attributes(const OverlapSpans& overlap, const std::vector<CleanLine>& lines);
+/// Appends to chain_lines[c] every line with a span over a piece of chain c (chain_of_piece:
+/// per piece of the carrier, its chain), once per (line, run of pieces in one chain).
+void add_overlap_lines(const OverlapSpans& overlap, const std::vector<std::uint32_t>& chain_of_piece,
+                       std::vector<std::vector<std::uint32_t>>& chain_lines);
 
 /// Shared vertices (within 1e-9 m), crossings (through routegraph::geometry::intersect, one
 /// tag per segment so that self-crossings count) and snapping of line ends.

@@ -178,11 +178,16 @@ std::optional<std::vector<Vec2>> walk_back_and_forth(const CleanLine& line) {
 // twice) are intersected once, as one piece, and every copy gets that piece's insertions. n
 // copies of one piece would otherwise be n^2 / 2 overlapping pairs, each noded at its
 // midpoint (issue #16: 4,000 refs bouncing between two nodes took 6 s and 1 GB).
-std::vector<Insertion> crossing_insertions(const std::vector<CleanLine>& lines) {
+//
+// Segments in `carried` (sorted (line, segment) pairs: members of a collinear overlap, whose
+// carrier line is noded instead) are left out.
+std::vector<Insertion> crossing_insertions(const std::vector<CleanLine>& lines,
+                                           const std::vector<std::pair<std::uint32_t, std::uint32_t>>& carried) {
   std::vector<SegmentRef> all;
   for (std::uint32_t l = 0; l < lines.size(); ++l)
     for (std::uint32_t k = 0; k + 1 < lines[l].points.size(); ++k)
-      all.push_back({l, k, lines[l].points[k], lines[l].points[k + 1]});
+      if (carried.empty() || !std::binary_search(carried.begin(), carried.end(), std::pair(l, k)))
+        all.push_back({l, k, lines[l].points[k], lines[l].points[k + 1]});
   // piece_of[s]: the index of the first segment covering the same piece (first in input order).
   std::vector<std::uint32_t> order(all.size());
   for (std::uint32_t s = 0; s < all.size(); ++s) order[s] = s;
@@ -251,14 +256,29 @@ struct LinesAtVertex {
   }
 };
 
+// Per line: the steps (from vertex, to vertex, overlap) that are members of a collinear
+// overlap, sorted.
+using SpanSteps = std::vector<std::vector<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>>>;
+
+bool is_span_step(const SpanSteps& spans, std::uint32_t line, std::uint32_t u, std::uint32_t v) {
+  if (line >= spans.size()) return false;
+  const auto& steps = spans[line];
+  const auto it = std::lower_bound(steps.begin(), steps.end(), std::tuple(u, v, std::uint32_t{0}));
+  return it != steps.end() && std::get<0>(*it) == u && std::get<1>(*it) == v;
+}
+
 // Snaps every line end lying within `tolerance` of another line (and not on it) onto the
-// nearest point of that line; returns the number of snapped ends.
+// nearest point of that line; returns the number of snapped ends. Lines from `first_carrier`
+// on are carriers of collinear overlaps: their ends do not snap, and their members' steps
+// (`spans`, whose vertices are mapped to the snapped ones here) are not snapped onto.
 std::size_t snap_ends(const std::vector<CleanLine>& lines, double tolerance, VertexRegistry& registry,
-                      std::vector<Vec2>& positions, std::vector<std::vector<std::uint32_t>>& sequences) {
+                      std::vector<Vec2>& positions, std::vector<std::vector<std::uint32_t>>& sequences,
+                      std::size_t first_carrier, SpanSteps& spans) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> segments;  // (line, index in sequence)
   double total_length = 0.0;
   for (std::uint32_t l = 0; l < sequences.size(); ++l)
     for (std::uint32_t j = 0; j + 1 < sequences[l].size(); ++j) {
+      if (is_span_step(spans, l, sequences[l][j], sequences[l][j + 1])) continue;
       segments.emplace_back(l, j);
       total_length += (positions[sequences[l][j + 1]] - positions[sequences[l][j]]).norm();
     }
@@ -277,7 +297,7 @@ std::size_t snap_ends(const std::vector<CleanLine>& lines, double tolerance, Ver
   std::vector<Insertion> insertions;
   std::size_t snapped = 0;
 
-  for (std::uint32_t l = 0; l < sequences.size(); ++l) {
+  for (std::uint32_t l = 0; l < first_carrier; ++l) {
     for (std::uint32_t end_vertex : {sequences[l].front(), sequences[l].back()}) {
       const auto v = static_cast<std::uint32_t>(forest.find(end_vertex));
       const Vec2 p = positions[v];
@@ -331,7 +351,50 @@ std::size_t snap_ends(const std::vector<CleanLine>& lines, double tolerance, Ver
     drop_consecutive_duplicates(result);
     sequences[l] = std::move(result);
   }
+  for (auto& steps : spans) {
+    for (auto& [u, v, overlap] : steps) {
+      u = static_cast<std::uint32_t>(forest.find(u));
+      v = static_cast<std::uint32_t>(forest.find(v));
+    }
+    std::sort(steps.begin(), steps.end());
+  }
   return snapped;
+}
+
+// The carriers' vertices and their members' spans over them; span_steps: per line, the
+// indices of its sequence's steps that are spans.
+std::vector<OverlapSpans> resolve_spans(const std::vector<CleanLine>& lines, const std::vector<std::vector<std::uint32_t>>& sequences,
+                                        std::size_t first_carrier, const SpanSteps& spans,
+                                        std::vector<std::vector<std::uint32_t>>& span_steps) {
+  std::vector<OverlapSpans> overlaps(lines.size() - first_carrier);
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> index(overlaps.size());  // (vertex, position)
+  for (std::size_t o = 0; o < overlaps.size(); ++o) {
+    overlaps[o].vertices = sequences[first_carrier + o];
+    overlaps[o].level = lines[first_carrier + o].level;
+    overlaps[o].layer = lines[first_carrier + o].layer;
+    for (std::uint32_t i = 0; i < overlaps[o].vertices.size(); ++i) index[o].emplace_back(overlaps[o].vertices[i], i);
+    std::sort(index[o].begin(), index[o].end());
+  }
+  auto position = [&](std::uint32_t o, std::uint32_t v) -> std::optional<std::uint32_t> {
+    const auto it = std::lower_bound(index[o].begin(), index[o].end(), std::pair(v, std::uint32_t{0}));
+    if (it == index[o].end() || it->first != v) return std::nullopt;
+    return it->second;
+  };
+  span_steps.assign(first_carrier, {});
+  for (std::uint32_t l = 0; l < first_carrier; ++l) {
+    if (spans[l].empty()) continue;
+    const auto& sequence = sequences[l];
+    for (std::uint32_t k = 0; k + 1 < sequence.size(); ++k) {
+      const auto it = std::lower_bound(spans[l].begin(), spans[l].end(), std::tuple(sequence[k], sequence[k + 1], std::uint32_t{0}));
+      if (it == spans[l].end() || std::get<0>(*it) != sequence[k] || std::get<1>(*it) != sequence[k + 1]) continue;
+      const std::uint32_t o = std::get<2>(*it);
+      const auto from = position(o, sequence[k]), to = position(o, sequence[k + 1]);
+      if (!from || !to) continue;  // not on its carrier (cannot happen): an ordinary edge
+      overlaps[o].spans.push_back({l, std::min(*from, *to), std::max(*from, *to), *from < *to});
+      span_steps[l].push_back(k);
+    }
+  }
+  return overlaps;
 }
 
 }  // namespace
@@ -344,10 +407,33 @@ Noded node_lines(const std::vector<CleanLine>& input, double snap_tolerance_m) {
       if (walked.empty()) walked = input;
       walked[l].points = std::move(*points);
     }
-  const std::vector<CleanLine>& lines = walked.empty() ? input : walked;
+  const std::vector<CleanLine>& base = walked.empty() ? input : walked;
+  // Collinear overlaps of different segments: each member is noded as its carrier's pieces.
+  const std::size_t first_carrier = base.size();
+  std::vector<CleanLine> with_carriers;
+  std::vector<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>> members;  // (line, segment, overlap)
+  {
+    std::vector<CollinearOverlap> overlaps = find_collinear_overlaps(base);
+    if (!overlaps.empty()) with_carriers = base;
+    for (std::uint32_t o = 0; o < overlaps.size(); ++o) {
+      CleanLine carrier;
+      carrier.input = kNoVertex;
+      carrier.points = std::move(overlaps[o].points);
+      carrier.level = overlaps[o].level;
+      carrier.layer = overlaps[o].layer;
+      with_carriers.push_back(std::move(carrier));
+      for (const auto& [line, segment] : overlaps[o].members) members.emplace_back(line, segment, o);
+    }
+    std::sort(members.begin(), members.end());
+  }
+  const std::vector<CleanLine>& lines = with_carriers.empty() ? base : with_carriers;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> carried;
+  for (const auto& [line, segment, overlap] : members) carried.emplace_back(line, segment);
   Noded noded;
   VertexRegistry registry(noded.positions);
-  const std::vector<Insertion> insertions = crossing_insertions(lines);
+  const std::vector<Insertion> insertions = crossing_insertions(lines, carried);
+  SpanSteps spans(lines.size());
+  std::size_t next_member = 0;
 
   // Vertex ids in first-seen order: lines in input order, points (and crossings) along them.
   std::vector<std::uint32_t> crossing_vertices;
@@ -357,7 +443,12 @@ Noded node_lines(const std::vector<CleanLine>& input, double snap_tolerance_m) {
     auto& sequence = noded.sequences[l];
     const auto& points = lines[l].points;
     for (std::uint32_t k = 0; k < points.size(); ++k) {
+      const std::uint32_t previous = sequence.empty() ? kNoVertex : sequence.back();
       sequence.push_back(registry.get(points[k], lines[l].level));
+      // A member segment (k - 1, k) has no insertions: its step runs from `previous`.
+      for (; next_member < members.size() && std::get<0>(members[next_member]) == l && std::get<1>(members[next_member]) + 1 == k;
+           ++next_member)
+        spans[l].emplace_back(previous, sequence.back(), std::get<2>(members[next_member]));
       for (; next < insertions.size() && insertions[next].line == l && insertions[next].segment == k; ++next) {
         sequence.push_back(registry.get(insertions[next].point, lines[l].level));
         crossing_vertices.push_back(sequence.back());
@@ -369,8 +460,14 @@ Noded node_lines(const std::vector<CleanLine>& input, double snap_tolerance_m) {
   noded.crossings = static_cast<std::size_t>(
       std::unique(crossing_vertices.begin(), crossing_vertices.end()) - crossing_vertices.begin());
 
+  for (auto& steps : spans) std::sort(steps.begin(), steps.end());
+
   if (snap_tolerance_m > 0.0)
-    noded.snapped_ends = snap_ends(lines, snap_tolerance_m, registry, noded.positions, noded.sequences);
+    noded.snapped_ends = snap_ends(lines, snap_tolerance_m, registry, noded.positions, noded.sequences, first_carrier, spans);
+  if (!members.empty()) {
+    noded.overlaps = resolve_spans(lines, noded.sequences, first_carrier, spans, noded.span_steps);
+    noded.sequences.resize(first_carrier);
+  }
   return noded;
 }
 

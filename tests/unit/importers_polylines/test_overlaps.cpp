@@ -1,6 +1,9 @@
 // build_graph on a line running back and forth along one straight line over *different*
 // segments (refs 0 1 0 2 0 3 ... of one OSM way): the pieces it covers, in the directions it
-// covers them, as if drawn once (issue #16; noding.cpp, walk_back_and_forth).
+// covers them, as if drawn once (issue #16; noding.cpp, walk_back_and_forth). And on
+// different segments overlapping along one straight line that are not consecutive (of
+// different lines, or of one line leaving the line between them): noded as one carrier
+// (overlaps.cpp), the same as the lines split at every end point.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -85,6 +88,130 @@ TEST(BuildGraphOverlaps, RunsEndAtBendsAndTheRestIsUnchanged) {
   const auto graph = build_graph({line}, keep_all()).graph;
   const auto expected = build_graph({make_line("once", {{0, 0}, {10, 0}, {10, 9}})}, keep_all()).graph;
   EXPECT_EQ(corridors_of(graph), corridors_of(expected));
+  expect_valid(graph);
+}
+
+/// Every corridor as text: its ends in millimetres (a two-way one's in ascending order), one-way,
+/// width, name and provenance; sorted, so that graphs built from different lines compare.
+std::vector<std::string> described(const model::Graph& graph) {
+  std::vector<std::string> result;
+  auto at = [&](const std::string& id) {
+    const auto& p = std::find_if(graph.nodes.begin(), graph.nodes.end(), [&](const auto& n) { return n.id == id; })->position;
+    return std::tuple(std::lround(p.x() * 1000.0), std::lround(p.y() * 1000.0));
+  };
+  for (const auto& c : graph.corridors) {
+    auto a = at(c.from), b = at(c.to);
+    if (!c.oneway && b < a) std::swap(a, b);
+    std::string text = std::to_string(std::get<0>(a)) + "," + std::to_string(std::get<1>(a)) + " " + std::to_string(std::get<0>(b)) +
+                       "," + std::to_string(std::get<1>(b)) + (c.oneway ? " one-way" : "") +
+                       " width " + (c.width ? std::to_string(*c.width) : "-") + " name " + c.name.value_or("-") + " from";
+    for (const auto& id : c.provenance) text += " " + id;
+    result.push_back(std::move(text));
+  }
+  std::sort(result.begin(), result.end());
+  return result;
+}
+
+SourceLine segment(const std::string& id, Vec2 a, Vec2 b) { return make_line(id, {a, b}); }
+
+TEST(BuildGraphOverlaps, WaysFromOnePointAlongOneLineAreOneCorridor) {
+  // 8,000 two-point lines from (0, 0) to (0, 1.1 k), their ends up to 1e-9 m off the line (as
+  // projected OSM nodes are): each overlaps every shorter one. Before, 8,000 corridors out of
+  // one node (2,000 lines: 31 s and 2 GB for the whole import); now one corridor, and a line
+  // crossing at y = 2500.55 splits it into two that list the lines covering each.
+  std::vector<SourceLine> lines;
+  for (int k = 1; k <= 8000; ++k)
+    lines.push_back(segment("w" + std::to_string(k), {0, 0}, {1e-10 * ((k * 7919) % 19 - 9), 1.1 * k}));
+  const auto [graph, report] = build_graph(lines, keep_all());
+  ASSERT_EQ(graph.corridors.size(), 1u);
+  EXPECT_EQ(graph.nodes.size(), 2u);
+  EXPECT_NEAR(model::corridor_length(graph, graph.corridors[0]), 8800.0, 1e-6);
+  EXPECT_EQ(graph.corridors[0].provenance.size(), 8000u);
+  EXPECT_EQ(report.lines_used, 8000u);
+
+  lines.push_back(segment("cross", {-5, 2500.55}, {5, 2500.55}));
+  const auto crossed = build_graph(lines, keep_all()).graph;
+  EXPECT_EQ(crossed.nodes.size(), 5u);
+  ASSERT_EQ(crossed.corridors.size(), 4u);
+  const auto* low = test::corridor_between(crossed, {0, 0}, {0, 2500.55});
+  const auto* high = test::corridor_between(crossed, {0, 2500.55}, {0, 8800});
+  ASSERT_TRUE(low && high);
+  EXPECT_EQ(low->provenance.size(), 8000u);           // every line covers [0, 1.1]
+  EXPECT_EQ(high->provenance.size(), 8000u - 2273u);  // w2274 (2501.4 m) and longer
+  EXPECT_EQ(high->provenance.front(), "w2274");
+  expect_valid(crossed);
+}
+
+TEST(BuildGraphOverlaps, ShiftedOneWayLinesAlongOneLineAreOneCorridor) {
+  // 8,000 one-way lines from (1.1 k, 0) to (1.1 (k + 8000), 0): every pair overlaps (500 of
+  // them as SVG lines took 18 s and 550 MB before). One one-way corridor, 17,598.9 m.
+  std::vector<SourceLine> lines;
+  for (int k = 0; k < 8000; ++k) {
+    lines.push_back(segment("s" + std::to_string(k), {1.1 * k, 0}, {1.1 * (k + 8000), 0}));
+    lines.back().oneway = true;
+  }
+  const auto graph = build_graph(lines, keep_all()).graph;
+  ASSERT_EQ(graph.corridors.size(), 1u);
+  EXPECT_TRUE(graph.corridors[0].oneway);
+  ASSERT_NE(test::node_at(graph, {0, 0}), nullptr);
+  EXPECT_EQ(graph.corridors[0].from, test::node_at(graph, {0, 0})->id);
+  EXPECT_NEAR(model::corridor_length(graph, graph.corridors[0]), 1.1 * 15999, 1e-6);
+  EXPECT_EQ(graph.corridors[0].provenance.size(), 8000u);
+  expect_valid(graph);
+}
+
+TEST(BuildGraphOverlaps, LineLeavingTheLineBetweenOverlapsIsNodedOnce) {
+  // One line 0 1 X 0 2 X ... 0 2667 X along x (points 1.1 m apart, X at (0, 30)): 8,001
+  // segments, of which 0 -> k overlap each other without being consecutive. Before, 500
+  // repetitions took 28 s for the import. Now: the line's pieces [k, k + 1] once, each a
+  // corridor (every point k is a junction with X - k), and the 2,668 corridors to X.
+  const int n = 2667;
+  std::vector<Vec2> points;
+  for (int k = 1; k <= n; ++k) points.insert(points.end(), {{0, 0}, {1.1 * k, 0}, {0, 30}});
+  points.push_back({0, 0});
+  SourceLine line = make_line("detour", {});
+  line.points = points;
+  const auto [graph, report] = build_graph({line}, keep_all());
+  EXPECT_EQ(graph.nodes.size(), std::size_t(n + 2));
+  EXPECT_EQ(graph.corridors.size(), std::size_t(2 * n + 1));
+  const model::Node* x = test::node_at(graph, {0, 30});
+  ASSERT_NE(x, nullptr);
+  EXPECT_EQ(test::degree(graph, x->id), std::size_t(n + 1));
+  double along = 0.0;
+  std::size_t pieces = 0;
+  for (const auto& c : graph.corridors)
+    if (c.from != x->id && c.to != x->id) {
+      along += model::corridor_length(graph, c);
+      ++pieces;
+      EXPECT_NEAR(model::corridor_length(graph, c), 1.1, 1e-9);
+    }
+  EXPECT_EQ(pieces, std::size_t(n));
+  EXPECT_NEAR(along, 1.1 * n, 1e-6);
+  EXPECT_EQ(report.crossings, 0u);
+}
+
+TEST(BuildGraphOverlaps, OverlapsCombineLikeTheLinesSplitAtEveryEnd) {
+  // a: 0 -> 10 one-way, b: 14 -> 4 one-way (against a), c: 2 - 6 two-way, 3 m wide, named, and d
+  // crossing at x = 8: the same corridors, directions, widths, names and provenance as the
+  // lines cut at each other's ends (shared pieces, which the builder merges as one edge).
+  auto one_way = [](SourceLine line) {
+    line.oneway = true;
+    return line;
+  };
+  SourceLine c = segment("c", {2, 0}, {6, 0});
+  c.width = 3.0;
+  c.name = "hall";
+  const SourceLine d = segment("d", {8, -5}, {8, 5});
+  const auto graph = build_graph({one_way(segment("a", {0, 0}, {10, 0})), one_way(segment("b", {14, 0}, {4, 0})), c, d},
+                                 keep_all()).graph;
+  std::vector<SourceLine> split{one_way(make_line("a", {{0, 0}, {2, 0}, {4, 0}, {6, 0}, {8, 0}, {10, 0}})),
+                                one_way(make_line("b", {{14, 0}, {10, 0}, {8, 0}, {6, 0}, {4, 0}})),
+                                make_line("c", {{2, 0}, {4, 0}, {6, 0}}), d};
+  split[2].width = 3.0;
+  split[2].name = "hall";
+  const auto expected = build_graph(split, keep_all()).graph;
+  EXPECT_EQ(described(graph), described(expected));
+  EXPECT_EQ(described(graph).size(), 7u);  // [0,2] [2,4] [4,6] [6,8] [8,10] [10,14], d's two halves
   expect_valid(graph);
 }
 
