@@ -6,6 +6,7 @@
 // (overlaps.cpp), the same as the lines split at every end point.
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -213,6 +214,53 @@ TEST(BuildGraphOverlaps, OverlapsCombineLikeTheLinesSplitAtEveryEnd) {
   EXPECT_EQ(described(graph), described(expected));
   EXPECT_EQ(described(graph).size(), 7u);  // [0,2] [2,4] [4,6] [6,8] [8,10] [10,14], d's two halves
   expect_valid(graph);
+}
+
+TEST(BuildGraphOverlaps, RandomOverlapsMatchTheLinesSplitAtEveryEnd) {
+  // Random axis-parallel lines on a small integer grid (many collinear overlaps, exact): the
+  // same corridors as the lines cut at every end point of every segment lying inside one of
+  // their segments, where the builder shares the pieces as edges.
+  std::mt19937 random(16);
+  for (int round = 0; round < 300; ++round) {
+    std::vector<SourceLine> lines;
+    const int count = 2 + int(random() % 8);
+    for (int l = 0; l < count; ++l) {
+      SourceLine line = make_line("l" + std::to_string(l), {{double(random() % 6), double(random() % 6)}});
+      const int points = 1 + int(random() % 3);
+      for (int k = 0; k < points; ++k) {
+        Vec2 next = line.points.back();
+        const double step = double(1 + random() % 5) * (random() % 2 ? 1.0 : -1.0);
+        (random() % 2 ? next.x() : next.y()) += step;
+        line.points.push_back(next);
+      }
+      line.oneway = random() % 3 == 0;
+      if (random() % 3 == 0) line.width = double(1 + random() % 3);
+      if (random() % 3 == 0) line.name = "n" + std::to_string(random() % 2);
+      lines.push_back(std::move(line));
+    }
+    std::vector<Vec2> ends;
+    for (const auto& line : lines) ends.insert(ends.end(), line.points.begin(), line.points.end());
+    std::vector<SourceLine> split = lines;
+    for (auto& line : split) {
+      std::vector<Vec2> points{line.points.front()};
+      for (std::size_t k = 0; k + 1 < line.points.size(); ++k) {
+        const Vec2 a = line.points[k], b = line.points[k + 1];
+        std::vector<std::pair<double, Vec2>> inside;
+        for (const Vec2& p : ends) {
+          const double t = model::project_param(p, a, b);
+          if (t > 0.0 && t < 1.0 && (a + t * (b - a) - p).norm() == 0.0) inside.emplace_back(t, p);
+        }
+        std::sort(inside.begin(), inside.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+        for (const auto& [t, p] : inside)
+          if (!(p == points.back())) points.push_back(p);
+        points.push_back(b);
+      }
+      line.points = points;
+    }
+    const auto graph = build_graph(lines, keep_all()).graph;
+    const auto expected = build_graph(split, keep_all()).graph;
+    ASSERT_EQ(described(graph), described(expected)) << "round " << round;
+  }
 }
 
 }  // namespace
