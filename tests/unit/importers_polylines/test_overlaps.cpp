@@ -216,6 +216,25 @@ TEST(BuildGraphOverlaps, OverlapsCombineLikeTheLinesSplitAtEveryEnd) {
   expect_valid(graph);
 }
 
+TEST(BuildGraphOverlaps, EndsSnapOntoTheOverlapOnce) {
+  // a: 0 - 10 and b: 4 - 14 overlap on [4, 10]; c ends 0.3 m off it at x = 8.5 and snaps onto
+  // it, splitting the shared piece for both lines (not one line's copy of it).
+  const auto [graph, report] = build_graph({segment("a", {0, 0}, {10, 0}), segment("b", {4, 0}, {14, 0}), segment("c", {8.5, 3}, {8.5, 0.3})},
+                                           keep_all());
+  EXPECT_EQ(report.snapped_ends, 1u);
+  // [0, 8.5], [8.5, 14] (the straight nodes at 4 and 10 dissolved) and c.
+  ASSERT_EQ(graph.corridors.size(), 3u);
+  ASSERT_NE(test::node_at(graph, {8.5, 0}), nullptr);
+  EXPECT_EQ(test::degree(graph, test::node_at(graph, {8.5, 0})->id), 3u);
+  for (const auto& [from, to, lines] : std::vector<std::tuple<Vec2, Vec2, std::vector<std::string>>>{
+           {{0, 0}, {8.5, 0}, {"a", "b"}}, {{8.5, 0}, {14, 0}, {"a", "b"}}, {{8.5, 0}, {8.5, 3}, {"c"}}}) {
+    const auto* corridor = test::corridor_between(graph, from, to);
+    ASSERT_NE(corridor, nullptr) << from.x() << " " << to.x();
+    EXPECT_EQ(corridor->provenance, lines);
+  }
+  expect_valid(graph);
+}
+
 TEST(BuildGraphOverlaps, RandomOverlapsMatchTheLinesSplitAtEveryEnd) {
   // Random axis-parallel lines on a small integer grid (many collinear overlaps, exact): the
   // same corridors as the lines cut at every end point of every segment lying inside one of
