@@ -282,5 +282,34 @@ TEST(BuildGraphOverlaps, RandomOverlapsMatchTheLinesSplitAtEveryEnd) {
   }
 }
 
+TEST(BuildGraphOverlaps, NoisyOverlapsAlongAnyDirectionValidate) {
+  // Lines along a few straight lines in random directions (ends up to 1e-9 m off them, as
+  // projected coordinates are), overlapping and crossing each other, some one-way: the result
+  // validates (no crossing without a node). Noded pairwise at midpoints (before), it did not.
+  std::mt19937 random(1616);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int round = 0; round < 100; ++round) {
+    std::vector<std::pair<Vec2, Vec2>> carriers;  // (point, direction)
+    for (int c = 0; c < 3; ++c) {
+      const double angle = unit(random) * 3.14159265358979;
+      carriers.push_back({{unit(random) * 50, unit(random) * 50}, {std::cos(angle), std::sin(angle)}});
+    }
+    std::vector<SourceLine> lines;
+    for (int l = 0; l < 20; ++l) {
+      const auto& [origin, direction] = carriers[random() % carriers.size()];
+      auto at = [&](double t) {
+        return Vec2(origin + t * direction + Vec2((unit(random) - 0.5) * 2e-9, (unit(random) - 0.5) * 2e-9));
+      };
+      SourceLine line = make_line("l" + std::to_string(l), {at(unit(random) * 40 - 20), at(unit(random) * 40 - 20)});
+      if (random() % 3 == 0) line.points.push_back(at(unit(random) * 40 - 20));  // back or on along the line
+      line.oneway = random() % 4 == 0;
+      lines.push_back(std::move(line));
+    }
+    const auto [graph, report] = build_graph(lines, keep_all());
+    expect_valid(graph);
+    if (::testing::Test::HasFailure()) FAIL() << "round " << round;
+  }
+}
+
 }  // namespace
 }  // namespace routegraph::importers
