@@ -1,5 +1,6 @@
 // Graph GeoJSON (RFC 7946, WGS84 lon/lat; docs/format.md "Graph GeoJSON").
 #include <cmath>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <array>
 #include <string_view>
@@ -9,6 +10,7 @@
 #include "routegraph/error.hpp"
 #include "routegraph/geo/local_frame.hpp"
 #include "routegraph/io/formats.hpp"
+#include "geojson_typed.hpp"
 #include "json_stream.hpp"
 #include "text.hpp"
 
@@ -25,9 +27,10 @@ constexpr double kEndTolerance = 1e-3;
 constexpr double kDegreesScale = 1e9;
 
 
-/// Reads graph GeoJSON in one streaming pass (json_stream.hpp): each feature is built alone as
-/// a small JSON tree, converted by read_feature() and dropped, so the whole document is never
-/// held as a tree. Positions stay in degrees (x = lon, y = lat) until the end, when the origin
+/// Reads graph GeoJSON in one streaming pass (json_stream.hpp): a feature of the usual shape is
+/// read straight into a node or corridor by the typed reader (geojson_typed.hpp, add_typed());
+/// any other is built alone as a small JSON tree, converted by read_feature() and dropped, so
+/// the whole document is never held as a tree. Positions stay in degrees (x = lon, y = lat) until the end, when the origin
 /// is known (it may follow the features, or be the first node's position) and place() converts
 /// them to the local frame.
 ///
@@ -36,14 +39,21 @@ constexpr double kDegreesScale = 1e9;
 /// then nodes, then corridors; within a stage the first feature in file order.
 class GeojsonReader {
  public:
-  GeojsonReader(std::string_view text, const std::string& source) : text_(text), source_(source) {}
+  GeojsonReader(std::string_view text, const std::string& source, bool typed) : text_(text), source_(source), typed_(typed) {}
 
   model::Graph read() {
     if (detail::is_blank(text_)) throw InputError(source_, 1, "", "empty file, expected a GeoJSON FeatureCollection");
     // The JSON parser stops at a NUL byte: binary junk after the JSON would pass unseen.
     if (auto line = detail::first_nul_line(text_)) throw InputError(source_, *line, "", "binary data (NUL byte), not JSON");
+    detail::ElementReader read_typed;
+    if (typed_)
+      read_typed = [&](detail::JsonScanner& scan, std::size_t index) {
+        if (!typed_reader_.read(scan)) return false;
+        add_typed(index);
+        return true;
+      };
     detail::JsonStreamResult stream = detail::stream_json_array(
-        text_, "features", [&](Json& feature, std::size_t index) { read_feature(feature, index); });
+        text_, "features", [&](Json& feature, std::size_t index) { read_feature(feature, index); }, read_typed);
     if (stream.syntax_error) throw syntax_error(*stream.syntax_error);
     const Json& root = stream.rest;
     if (!root.is_object() || root.value("type", Json()) != "FeatureCollection")
@@ -117,6 +127,23 @@ class GeojsonReader {
         });
       seen_corridor_ = true;
       record(kCorridorStage, [&] { corridors_.push_back(read_corridor(feature, index)); });
+    }
+  }
+
+  /// What read_feature() does with a feature the typed reader read (it has no errors).
+  void add_typed(std::size_t index) {
+    if (index == 0) reset();
+    if (errors_[kKindStage]) return;  // as read_feature(): the kind stage fails anyway
+    if (typed_reader_.is_node) {
+      const model::Vec2& degrees = typed_reader_.node.position;
+      if (!seen_node_) first_position_ = geo::GeoPoint{degrees.y(), degrees.x(), 0.0};
+      seen_node_ = true;
+      nodes_.push_back(std::move(typed_reader_.node));
+    } else {
+      const model::Vec2& degrees = typed_reader_.corridor.geometry.front();
+      if (!seen_corridor_ && !seen_node_) first_position_ = geo::GeoPoint{degrees.y(), degrees.x(), 0.0};
+      seen_corridor_ = true;
+      corridors_.push_back(std::move(typed_reader_.corridor));
     }
   }
 
@@ -292,39 +319,58 @@ class GeojsonReader {
   /// Moves the converted features into `graph`, from degrees to its local frame.
   void place(model::Graph& graph) {
     const geo::LocalFrame frame(*graph.origin);
-    for (auto& node : nodes_) node.position = frame.to_local_xy(node.position.y(), node.position.x());
+    std::vector<model::Vec2> node_degrees;
+    node_degrees.reserve(nodes_.size());
+    for (auto& node : nodes_) {
+      node_degrees.push_back(node.position);
+      node.position = frame.to_local_xy(node.position.y(), node.position.x());
+    }
     graph.nodes = std::move(nodes_);
-    std::unordered_map<std::string_view, const model::Node*> nodes_by_id;
+    NodeIndex nodes_by_id;
     nodes_by_id.reserve(graph.nodes.size());
-    for (const auto& node : graph.nodes) nodes_by_id.emplace(node.id, &node);  // first wins, like Topology
-    for (auto& corridor : corridors_) place_corridor(frame, corridor, nodes_by_id);
+    for (std::size_t i = 0; i < graph.nodes.size(); ++i) nodes_by_id.emplace(graph.nodes[i].id, i);  // first wins, like Topology
+    for (auto& corridor : corridors_) place_corridor(frame, graph.nodes, node_degrees, nodes_by_id, corridor);
     graph.corridors = std::move(corridors_);
   }
 
-  static void place_corridor(const geo::LocalFrame& frame, model::Corridor& corridor,
-                             const std::unordered_map<std::string_view, const model::Node*>& nodes_by_id) {
-    for (auto& point : corridor.geometry) point = frame.to_local_xy(point.y(), point.x());
-    auto node_position = [&](const std::string& id) -> const model::Vec2* {
+  using NodeIndex = std::unordered_map<std::string_view, std::size_t>;
+
+  static void place_corridor(const geo::LocalFrame& frame, const std::vector<model::Node>& nodes,
+                             const std::vector<model::Vec2>& node_degrees, const NodeIndex& nodes_by_id,
+                             model::Corridor& corridor) {
+    const auto node_of = [&](const std::string& id) -> std::optional<std::size_t> {
       auto it = nodes_by_id.find(id);
-      return it == nodes_by_id.end() ? nullptr : &it->second->position;
+      return it == nodes_by_id.end() ? std::nullopt : std::optional<std::size_t>(it->second);
+    };
+    // An end point to the local frame; true when it lies on its node. An end written with the
+    // very degrees of its node (the usual case) is its node's position without converting again.
+    const auto to_local_at = [&](model::Vec2& point, std::optional<std::size_t> node) {
+      if (node && std::memcmp(point.data(), node_degrees[*node].data(), sizeof(double) * 2) == 0) {
+        point = nodes[*node].position;
+        return true;
+      }
+      point = frame.to_local_xy(point.y(), point.x());
+      return node && (point - nodes[*node].position).norm() <= kEndTolerance;
     };
     auto& points = corridor.geometry;
-    const model::Vec2* from = node_position(corridor.from);
-    const model::Vec2* to = node_position(corridor.to);
-    const bool starts_at_from = from && (points.front() - *from).norm() <= kEndTolerance;
-    const bool ends_at_to = to && (points.back() - *to).norm() <= kEndTolerance;
+    for (std::size_t i = 1; i + 1 < points.size(); ++i) points[i] = frame.to_local_xy(points[i].y(), points[i].x());
+    const std::optional<std::size_t> from = node_of(corridor.from), to = node_of(corridor.to);
+    const bool starts_at_from = to_local_at(points.front(), from);
+    const bool ends_at_to = to_local_at(points.back(), to);
     if (points.size() == 2 && starts_at_from && ends_at_to) {  // the straight segment
       points = {};
       return;
     }
     // Snap ends that lie on their nodes, so that rounding is not mistaken for a defect; keep
     // ends that do not, so that validation can report them.
-    if (starts_at_from) points.front() = *from;
-    if (ends_at_to) points.back() = *to;
+    if (starts_at_from) points.front() = nodes[*from].position;
+    if (ends_at_to) points.back() = nodes[*to].position;
   }
 
   std::string_view text_;
   const std::string& source_;
+  bool typed_;                               ///< offer features to the typed reader first
+  detail::TypedFeatureReader typed_reader_;
   std::vector<model::Node> nodes_;          ///< node features in file order, positions in degrees
   std::vector<model::Corridor> corridors_;  ///< corridor features in file order, geometry in degrees
   std::array<std::optional<InputError>, kStages> errors_;
@@ -396,7 +442,11 @@ OrderedJson corridor_feature(const geo::LocalFrame& frame, const NodesById& node
 }  // namespace
 
 model::Graph parse_geojson(std::string_view text, const std::string& source) {
-  return GeojsonReader(text, source).read();
+  return GeojsonReader(text, source, true).read();
+}
+
+model::Graph detail::parse_geojson_trees(std::string_view text, const std::string& source) {
+  return GeojsonReader(text, source, false).read();
 }
 
 std::string write_geojson(const model::Graph& graph) {

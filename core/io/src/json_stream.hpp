@@ -32,6 +32,15 @@ struct JsonStreamResult {
   std::optional<JsonSyntaxError> syntax_error;
 };
 
+class JsonScanner;  // json_scan.hpp
+
+/// Reads one element of the streamed array straight from the text, without a tree: called with
+/// the scanner at the element's first character and the element's index; returns true when it
+/// read the whole element (the scanner then stands just after it), false to leave it to the
+/// tree and `on_element` (the scanner is put back). It must only accept elements that are valid
+/// JSON, and must then do what `on_element` would do with the element's tree.
+using ElementReader = std::function<bool(JsonScanner& scan, std::size_t index)>;
+
 /// Parses `text` strictly (one value, nothing but blanks after it). Each element of the
 /// top-level member `array_key` is built alone as a tree and handed to `on_element(element,
 /// index)` (index 0, 1, ... in file order; the callee may move from it); it is freed before the
@@ -40,7 +49,10 @@ struct JsonStreamResult {
 /// (That happens for a repeated key, and when the fast one-pass parser gives up on a document,
 /// on a syntax error for instance, and nlohmann's parser reads it again from the start.)
 /// Exceptions from `on_element` propagate. Syntax errors do not throw: they are returned.
+/// `read_element`, if set, is offered every element first (by the one-pass parser only: when
+/// nlohmann's parser reads the document again, every element goes to `on_element`).
 JsonStreamResult stream_json_array(std::string_view text, const std::string& array_key,
-                                   const std::function<void(nlohmann::json& element, std::size_t index)>& on_element);
+                                   const std::function<void(nlohmann::json& element, std::size_t index)>& on_element,
+                                   const ElementReader& read_element = {});
 
 }  // namespace routegraph::io::detail
