@@ -91,7 +91,9 @@ int run_validate(const ValidateOptions& options, const Context& context) {
   }
 
   const model::Graph graph = load_graph(options.graph);
-  const validation::Report report = validation::validate(graph, registry, options.checks, validation::Options{});
+  validation::Options check_options;
+  check_options.group_members = options.json;  // the text lists no group members: not built
+  const validation::Report report = validation::validate(graph, registry, options.checks, check_options);
 
   if (options.json) {
     print_json(validation_json(graph, report));

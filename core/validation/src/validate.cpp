@@ -15,12 +15,24 @@ void CheckContext::report(Severity severity, std::string element_id, std::string
 
 void CheckContext::report_group(Severity severity, std::vector<std::string> members, std::string message) const {
   std::string first = members.empty() ? std::string() : members.front();
+  if (!options.group_members) members.clear();
   sink_.push_back(Issue{severity, check_id_, std::move(first), std::move(message), std::move(members)});
 }
 
 const AmbiguityResult& CheckContext::ambiguity() const {
   if (!ambiguity_) ambiguity_ = analyse_ambiguity(topology, options.ambiguity);
   return *ambiguity_;
+}
+
+const std::vector<CheckContext::CorridorNodes>& CheckContext::corridor_nodes() const {
+  if (!corridor_nodes_) {
+    std::vector<CorridorNodes> nodes;
+    nodes.reserve(graph.corridors.size());
+    for (const model::Corridor& corridor : graph.corridors)
+      nodes.push_back({topology.find_node(corridor.from), topology.find_node(corridor.to)});
+    corridor_nodes_ = std::move(nodes);
+  }
+  return *corridor_nodes_;
 }
 
 Report validate(const model::Graph& graph, const Registry& registry, const std::string& selection,

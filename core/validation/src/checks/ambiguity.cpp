@@ -15,10 +15,12 @@ void ambiguity_indistinguishable(const CheckContext& context) {
     return low == high ? format_number(low) + unit : format_number(low) + " to " + format_number(high) + unit;
   };
   for (const AmbiguityGroup& group : result.groups) {
+    // Every member's label for Issue::members, or only the listed ones when they are not wanted.
+    const std::size_t n = group.members.size();
     std::vector<std::string> members;
-    members.reserve(group.members.size());
-    for (model::JunctionIndex j : group.members) members.push_back(context.topology.junction_label(j));
-    const std::size_t n = members.size();
+    const std::size_t labelled = context.options.group_members ? n : std::min(n, kListed);
+    members.reserve(labelled);
+    for (std::size_t i = 0; i < labelled; ++i) members.push_back(context.topology.junction_label(group.members[i]));
     std::string message;
     if (n == 1) {
       const std::size_t others = result.confusable_with[group.members.front()];

@@ -53,6 +53,9 @@ std::string format_point(const model::Vec2& point);
 /// "'a', 'b', 'c' and 7 more": the listed ids out of `total` (>= ids.size()).
 std::string format_id_list(const std::vector<std::string>& ids, std::size_t total);
 
+/// context.corridor_nodes() of `corridor`, which must be an element of context.graph.corridors
+/// (ContractError otherwise).
+const CheckContext::CorridorNodes& nodes_of(const CheckContext& context, const model::Corridor& corridor);
 /// The corridor's polyline as algorithms see it (its geometry if it has >= 2 points, else the
 /// straight segment between its nodes); nullopt if a node needed for it is missing.
 std::optional<std::vector<model::Vec2>> polyline_of(const CheckContext& context, const model::Corridor& corridor);

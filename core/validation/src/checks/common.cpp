@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "checks.hpp"
+#include "routegraph/error.hpp"
 
 namespace routegraph::validation::checks {
 
@@ -32,18 +33,23 @@ std::string format_id_list(const std::vector<std::string>& ids, std::size_t tota
   return text;
 }
 
+const CheckContext::CorridorNodes& nodes_of(const CheckContext& context, const model::Corridor& corridor) {
+  const auto& corridors = context.graph.corridors;
+  const std::size_t index = static_cast<std::size_t>(&corridor - corridors.data());
+  if (index >= corridors.size()) throw ContractError("nodes_of: the corridor is not one of the graph's");
+  return context.corridor_nodes()[index];
+}
+
 std::optional<std::vector<model::Vec2>> polyline_of(const CheckContext& context, const model::Corridor& corridor) {
   if (corridor.geometry.size() >= 2) return corridor.geometry;
-  const auto from = context.topology.find_node(corridor.from);
-  const auto to = context.topology.find_node(corridor.to);
+  const auto& [from, to] = nodes_of(context, corridor);
   if (!from || !to) return std::nullopt;
   return std::vector<model::Vec2>{context.topology.node_position(*from), context.topology.node_position(*to)};
 }
 
 std::optional<double> geometric_length(const CheckContext& context, const model::Corridor& corridor) {
   if (corridor.geometry.size() >= 2) return model::polyline_length(corridor.geometry);
-  const auto from = context.topology.find_node(corridor.from);
-  const auto to = context.topology.find_node(corridor.to);
+  const auto& [from, to] = nodes_of(context, corridor);
   if (!from || !to) return std::nullopt;
   return (context.topology.node_position(*to) - context.topology.node_position(*from)).norm();
 }

@@ -1,6 +1,7 @@
 // Per-corridor checks: lengths, widths, geometry ends, loops and duplicates.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <unordered_map>
 
 #include "checks.hpp"
@@ -65,9 +66,9 @@ void geometry_endpoint_mismatch(const CheckContext& context) {
       context.report(Severity::error, corridor.id, "geometry has a single point; it needs at least its two end points");
       continue;
     }
-    for (const auto& [end, node_id, point] : {std::tuple{"starts", &corridor.from, geometry.front()},
-                                              std::tuple{"ends", &corridor.to, geometry.back()}}) {
-      const auto node = context.topology.find_node(*node_id);
+    const auto& nodes = nodes_of(context, corridor);
+    for (const auto& [end, node_id, point, node] : {std::tuple{"starts", &corridor.from, geometry.front(), nodes.from},
+                                                    std::tuple{"ends", &corridor.to, geometry.back(), nodes.to}}) {
       if (!node) continue;  // reference.dangling_node
       const double distance = (point - context.topology.node_position(*node)).norm();
       if (distance <= tolerance) continue;  // NaN falls through: reported too
@@ -103,23 +104,35 @@ void self_loop(const CheckContext& context) {
 void duplicate_parallel(const CheckContext& context) {
   const double ratio = context.options.parallel_length_ratio;
   const auto& corridors = context.graph.corridors;
-  // Corridors grouped by their unordered pair of end nodes (key length-prefixed, so that the
-  // pairs ("ab", "c") and ("a", "bc") differ).
-  std::unordered_map<std::string, std::vector<std::pair<std::size_t, double>>> by_ends;  // corridor, length
+  // Corridors grouped by their unordered pair of end nodes: by node indices when both nodes
+  // exist (an id names one node, the first of its name, so index pairs and id pairs agree), by
+  // ids otherwise (a length-prefixed key, so that the pairs ("ab", "c") and ("a", "bc") differ;
+  // an id without a node never equals one with a node).
+  using Group = std::vector<std::pair<std::size_t, double>>;  // corridor, length
+  std::unordered_map<std::uint64_t, Group> by_nodes;
+  std::unordered_map<std::string, Group> by_ids;
+  by_nodes.reserve(corridors.size());
   for (std::size_t i = 0; i < corridors.size(); ++i) {
     const model::Corridor& corridor = corridors[i];
     const auto length = effective_length(context, corridor);
     if (!length || !positive_finite(*length)) continue;
-    const auto& [low, high] = std::minmax(corridor.from, corridor.to);
-    auto& group = by_ends[std::to_string(low.size()) + ":" + low + high];
-    for (const auto& [earlier, other] : group) {
+    const auto& [from, to] = nodes_of(context, corridor);
+    Group* group;
+    if (from && to) {
+      group = &by_nodes[(static_cast<std::uint64_t>(std::min(*from, *to)) << 32) | std::max(*from, *to)];
+    } else {
+      const auto& [low, high] = std::minmax(corridor.from, corridor.to);
+      group = &by_ids[std::to_string(low.size()) + ":" + low + high];
+    }
+    for (const auto& [earlier, other] : *group) {
       if (std::fabs(other - *length) > ratio * std::max(other, *length)) continue;
+      const auto& [low, high] = std::minmax(corridor.from, corridor.to);
       context.report(Severity::warning, corridor.id,
                      "joins '" + low + "' and '" + high + "' like corridor '" + corridors[earlier].id +
                          "', with nearly the same length (" + metres(*length) + " vs " + metres(other) + ")");
       break;  // one report per corridor
     }
-    group.emplace_back(i, *length);
+    group->emplace_back(i, *length);
   }
 }
 

@@ -1,4 +1,5 @@
 // Checks of ids and references: everything else relies on them.
+#include <tuple>
 #include <unordered_map>
 
 #include "checks.hpp"
@@ -26,8 +27,9 @@ void report_duplicates(const CheckContext& context, const std::vector<Item>& ite
 
 void dangling_node(const CheckContext& context) {
   for (const model::Corridor& corridor : context.graph.corridors) {
-    for (const auto& [end, node] : {std::pair{"from", &corridor.from}, std::pair{"to", &corridor.to}}) {
-      if (context.topology.find_node(*node)) continue;
+    const auto& nodes = nodes_of(context, corridor);
+    for (const auto& [end, node, index] : {std::tuple{"from", &corridor.from, nodes.from}, std::tuple{"to", &corridor.to, nodes.to}}) {
+      if (index) continue;
       context.report(Severity::error, corridor.id,
                      "corridor '" + corridor.id + "': " + end + " node '" + *node + "' does not exist");
     }

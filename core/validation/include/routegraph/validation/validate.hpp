@@ -28,6 +28,11 @@ struct Options {
   AmbiguityOptions ambiguity;                ///< signature tolerances, corners considered
   double parallel_length_ratio = 0.10;       ///< duplicate_parallel: lengths within this ratio
   double lift_alignment_m = 0.1;             ///< levels.lift_misaligned: a shaft's nodes within this in the plan
+  /// Fill Issue::members of the issues about groups (every look-alike junction's label: on a
+  /// city-sized graph hundreds of thousands of strings). False leaves members empty (element_id
+  /// and message are the same): for callers that do not show them, like the text output of
+  /// `routegraph validate`.
+  bool group_members = true;
 };
 
 /// The data a check sees. `report` appends an Issue carrying the running check's id.
@@ -39,7 +44,8 @@ class CheckContext {
   const model::Topology& topology;
   const Options& options;
   void report(Severity severity, std::string element_id, std::string message) const;
-  /// An issue about a group: element_id = the first member (members must not be empty).
+  /// An issue about a group: element_id = the first member (members must not be empty);
+  /// Issue::members = `members` if options.group_members, else empty.
   void report_group(Severity severity, std::vector<std::string> members, std::string message) const;
   void set_check_id(std::string id) { check_id_ = std::move(id); }
   /// analyse_ambiguity(topology, options.ambiguity), computed on first use and shared by the
@@ -47,11 +53,20 @@ class CheckContext {
   const AmbiguityResult& ambiguity() const;
   /// The analysis if a check computed it in this run (moved out by validate() into Report).
   std::optional<AmbiguityResult>& computed_ambiguity() const { return ambiguity_; }
+  /// The nodes of a corridor's ends (Topology::find_node of `from` and `to`; nullopt: no such
+  /// node).
+  struct CorridorNodes {
+    std::optional<model::NodeIndex> from, to;
+  };
+  /// CorridorNodes of every corridor, in Graph::corridors order: looked up once per run, on
+  /// first use, and shared by the checks.
+  const std::vector<CorridorNodes>& corridor_nodes() const;
 
  private:
   std::vector<Issue>& sink_;
   std::string check_id_;
   mutable std::optional<AmbiguityResult> ambiguity_;
+  mutable std::optional<std::vector<CorridorNodes>> corridor_nodes_;
 };
 
 struct Check {
