@@ -64,8 +64,8 @@ std::optional<double> geometric_length(const CheckContext& context, const model:
 /// The length algorithms use: the measured length if set, else geometric_length.
 std::optional<double> effective_length(const CheckContext& context, const model::Corridor& corridor);
 
-/// Node look-up by id; duplicate ids resolve to the first node (as in Topology).
-std::unordered_map<std::string_view, const model::Node*> node_lookup(const model::Graph& graph);
+/// For every id, the index of its first occurrence in `ids` (itself for the first one).
+std::vector<std::size_t> first_occurrences(const std::vector<std::string_view>& ids);
 
 /// True for a finite value > 0.
 inline bool positive_finite(double value) { return value > 0.0 && value < std::numeric_limits<double>::infinity(); }

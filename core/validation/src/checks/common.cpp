@@ -59,11 +59,22 @@ std::optional<double> effective_length(const CheckContext& context, const model:
   return geometric_length(context, corridor);
 }
 
-std::unordered_map<std::string_view, const model::Node*> node_lookup(const model::Graph& graph) {
-  std::unordered_map<std::string_view, const model::Node*> lookup;
-  lookup.reserve(graph.nodes.size());
-  for (const model::Node& node : graph.nodes) lookup.emplace(node.id, &node);
-  return lookup;
+std::vector<std::size_t> first_occurrences(const std::vector<std::string_view>& ids) {
+  // Open addressing (a power-of-two table of item indices, linear probing): no allocation per
+  // id, unlike a std::unordered_map.
+  constexpr std::size_t kEmpty = static_cast<std::size_t>(-1);
+  std::size_t size = 16;
+  while (size < 2 * ids.size()) size *= 2;
+  std::vector<std::size_t> table(size, kEmpty);
+  std::vector<std::size_t> first(ids.size());
+  const std::hash<std::string_view> hash;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    std::size_t slot = hash(ids[i]) & (size - 1);
+    while (table[slot] != kEmpty && ids[table[slot]] != ids[i]) slot = (slot + 1) & (size - 1);
+    if (table[slot] == kEmpty) table[slot] = i;
+    first[i] = table[slot];
+  }
+  return first;
 }
 
 }  // namespace routegraph::validation::checks

@@ -104,35 +104,58 @@ void self_loop(const CheckContext& context) {
 void duplicate_parallel(const CheckContext& context) {
   const double ratio = context.options.parallel_length_ratio;
   const auto& corridors = context.graph.corridors;
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::vector<double> lengths(corridors.size(), 0.0);
+  std::vector<std::size_t> like(corridors.size(), kNone);  // the earlier corridor it duplicates
+  // The first earlier corridor of the same group with nearly the same length.
+  const auto find_like = [&](std::size_t corridor, auto&& earlier_members) {
+    for (std::size_t earlier : earlier_members) {
+      const double other = lengths[earlier], length = lengths[corridor];
+      if (std::fabs(other - length) > ratio * std::max(other, length)) continue;
+      like[corridor] = earlier;
+      return;
+    }
+  };
   // Corridors grouped by their unordered pair of end nodes: by node indices when both nodes
-  // exist (an id names one node, the first of its name, so index pairs and id pairs agree), by
-  // ids otherwise (a length-prefixed key, so that the pairs ("ab", "c") and ("a", "bc") differ;
-  // an id without a node never equals one with a node).
-  using Group = std::vector<std::pair<std::size_t, double>>;  // corridor, length
-  std::unordered_map<std::uint64_t, Group> by_nodes;
-  std::unordered_map<std::string, Group> by_ids;
+  // exist (an id names one node, the first of its name, so index pairs and id pairs agree:
+  // sorted, each group's members in corridor order), by ids otherwise (a length-prefixed key,
+  // so that the pairs ("ab", "c") and ("a", "bc") differ; an id without a node never equals one
+  // with a node).
+  std::vector<std::pair<std::uint64_t, std::size_t>> by_nodes;  // key, corridor
+  std::unordered_map<std::string, std::vector<std::size_t>> by_ids;
   by_nodes.reserve(corridors.size());
   for (std::size_t i = 0; i < corridors.size(); ++i) {
     const model::Corridor& corridor = corridors[i];
     const auto length = effective_length(context, corridor);
     if (!length || !positive_finite(*length)) continue;
+    lengths[i] = *length;
     const auto& [from, to] = nodes_of(context, corridor);
-    Group* group;
     if (from && to) {
-      group = &by_nodes[(static_cast<std::uint64_t>(std::min(*from, *to)) << 32) | std::max(*from, *to)];
+      by_nodes.emplace_back((static_cast<std::uint64_t>(std::min(*from, *to)) << 32) | std::max(*from, *to), i);
     } else {
       const auto& [low, high] = std::minmax(corridor.from, corridor.to);
-      group = &by_ids[std::to_string(low.size()) + ":" + low + high];
+      auto& group = by_ids[std::to_string(low.size()) + ":" + low + high];
+      find_like(i, group);
+      group.push_back(i);
     }
-    for (const auto& [earlier, other] : *group) {
-      if (std::fabs(other - *length) > ratio * std::max(other, *length)) continue;
-      const auto& [low, high] = std::minmax(corridor.from, corridor.to);
-      context.report(Severity::warning, corridor.id,
-                     "joins '" + low + "' and '" + high + "' like corridor '" + corridors[earlier].id +
-                         "', with nearly the same length (" + metres(*length) + " vs " + metres(other) + ")");
-      break;  // one report per corridor
+  }
+  std::sort(by_nodes.begin(), by_nodes.end());
+  for (std::size_t begin = 0; begin < by_nodes.size();) {
+    std::size_t end = begin + 1;
+    while (end < by_nodes.size() && by_nodes[end].first == by_nodes[begin].first) ++end;
+    for (std::size_t m = begin + 1; m < end; ++m) {
+      std::vector<std::size_t> earlier;
+      for (std::size_t e = begin; e < m; ++e) earlier.push_back(by_nodes[e].second);
+      find_like(by_nodes[m].second, earlier);
     }
-    group->emplace_back(i, *length);
+    begin = end;
+  }
+  for (std::size_t i = 0; i < corridors.size(); ++i) {  // one report per corridor, in corridor order
+    if (like[i] == kNone) continue;
+    const auto& [low, high] = std::minmax(corridors[i].from, corridors[i].to);
+    context.report(Severity::warning, corridors[i].id,
+                   "joins '" + low + "' and '" + high + "' like corridor '" + corridors[like[i]].id +
+                       "', with nearly the same length (" + metres(lengths[i]) + " vs " + metres(lengths[like[i]]) + ")");
   }
 }
 

@@ -9,20 +9,18 @@
 namespace routegraph::validation::checks {
 namespace {
 
-const std::optional<std::string>* level_of(const std::unordered_map<std::string_view, const model::Node*>& nodes,
-                                           const std::string& id) {
-  const auto it = nodes.find(id);
-  return it == nodes.end() ? nullptr : &it->second->level;
+// The level of a corridor end's node; nullptr if there is no such node.
+const std::optional<std::string>* level_of(const CheckContext& context, const std::optional<model::NodeIndex>& node) {
+  return node ? &context.graph.nodes[*node].level : nullptr;
 }
 
 }  // namespace
 
 void vertical_same_level(const CheckContext& context) {
-  const auto nodes = node_lookup(context.graph);
   for (const model::Corridor& corridor : context.graph.corridors) {
     if (!corridor.vertical) continue;
-    const auto* a = level_of(nodes, corridor.from);
-    const auto* b = level_of(nodes, corridor.to);
+    const auto* a = level_of(context, nodes_of(context, corridor).from);
+    const auto* b = level_of(context, nodes_of(context, corridor).to);
     if (!a || !b) continue;  // reference.dangling_node
     const std::string kind = model::to_string(corridor.vertical->kind);
     if (!*a || !*b) {
@@ -38,7 +36,6 @@ void vertical_same_level(const CheckContext& context) {
 
 void lift_misaligned(const CheckContext& context) {
   const double tolerance = context.options.lift_alignment_m;
-  const auto nodes = node_lookup(context.graph);
   // The nodes of each lift shaft (links without a shaft id: each on its own).
   std::map<std::string, std::vector<const model::Node*>> shafts;
   std::vector<std::string> order;
@@ -47,9 +44,11 @@ void lift_misaligned(const CheckContext& context) {
     const std::string key = corridor.vertical->shaft.empty() ? "corridor " + corridor.id : "lift " + corridor.vertical->shaft;
     auto [it, fresh] = shafts.try_emplace(key);
     if (fresh) order.push_back(key);
-    for (const std::string* end : {&corridor.from, &corridor.to})
-      if (auto n = nodes.find(*end); n != nodes.end() && std::find(it->second.begin(), it->second.end(), n->second) == it->second.end())
-        it->second.push_back(n->second);
+    const auto& ends = nodes_of(context, corridor);
+    for (const auto& end : {ends.from, ends.to})
+      if (const model::Node* n = end ? &context.graph.nodes[*end] : nullptr;
+          n && std::find(it->second.begin(), it->second.end(), n) == it->second.end())
+        it->second.push_back(n);
   }
   for (const std::string& key : order) {
     const auto& members = shafts[key];
@@ -90,10 +89,9 @@ void unreachable_level(const CheckContext& context) {
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < levels.size(); ++i) index.emplace(levels[i], i);
   model::DisjointSets joined(levels.size());
-  const auto nodes = node_lookup(graph);
   for (const model::Corridor& corridor : graph.corridors) {
-    const auto* a = level_of(nodes, corridor.from);
-    const auto* b = level_of(nodes, corridor.to);
+    const auto* a = level_of(context, nodes_of(context, corridor).from);
+    const auto* b = level_of(context, nodes_of(context, corridor).to);
     if (a && b && *a && *b) joined.unite(index.at(**a), index.at(**b));
   }
   const auto first = std::find_if(levels.begin(), levels.end(), [&](const std::string& l) { return used.count(l) > 0; });

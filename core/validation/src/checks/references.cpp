@@ -1,6 +1,5 @@
 // Checks of ids and references: everything else relies on them.
 #include <tuple>
-#include <unordered_map>
 
 #include "checks.hpp"
 
@@ -10,16 +9,18 @@ namespace {
 // One error per id used more than once (at its first use), naming how often it is used.
 template <typename Item>
 void report_duplicates(const CheckContext& context, const std::vector<Item>& items, const char* what) {
-  std::unordered_map<std::string_view, std::size_t> uses;
-  uses.reserve(items.size());
-  for (const Item& item : items) ++uses[item.id];
-  for (const Item& item : items) {
+  std::vector<std::string_view> ids;
+  ids.reserve(items.size());
+  for (const Item& item : items) ids.push_back(item.id);
+  const std::vector<std::size_t> first = first_occurrences(ids);
+  std::vector<std::size_t> uses(items.size(), 0);
+  for (std::size_t i = 0; i < items.size(); ++i) ++uses[first[i]];
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const Item& item = items[i];
     if (item.id.empty()) continue;  // id.empty reports these
-    auto it = uses.find(item.id);
-    if (it->second < 2) continue;
+    if (first[i] != i || uses[i] < 2) continue;  // reported at its first use, once
     context.report(Severity::error, item.id,
-                   std::string(what) + " id '" + item.id + "' is used " + std::to_string(it->second) + " times");
-    it->second = 0;  // report each id once
+                   std::string(what) + " id '" + item.id + "' is used " + std::to_string(uses[i]) + " times");
   }
 }
 
