@@ -40,7 +40,7 @@ class SignatureCells {
     log_cell_ = ratio > 0.0 && ratio < 1.0 ? std::max(-std::log1p(-ratio), 1e-12) : 1e-12;
     entries_.reserve(junctions);
     for (JunctionIndex j = 0; j < junctions; ++j) entries_.push_back({cell_of(topology.junction(j)), j});
-    std::sort(entries_.begin(), entries_.end());
+    sort_entries();
     range_of_.resize(junctions);
     for (std::size_t i = 0; i < entries_.size();) {
       std::size_t end = i;
@@ -96,6 +96,36 @@ class SignatureCells {
     auto operator<=>(const Entry&) const = default;
   };
 
+  /// Sorts entries_ (built in junction order) by cell, then junction. When the occupied cells
+  /// span few keys (the usual case: a few dozen angle cells times a hundred length cells), a
+  /// counting sort by cell, which keeps the junction order within a cell, in linear time;
+  /// otherwise a comparison sort. Same order either way.
+  void sort_entries() {
+    std::int64_t low = std::numeric_limits<std::int64_t>::max(), high = std::numeric_limits<std::int64_t>::min();
+    for (const Entry& e : entries_)
+      if (e.cell.length != kSpecial) low = std::min(low, e.cell.length), high = std::max(high, e.cell.length);
+    const bool any_length = low <= high;
+    // Keys: 0 for kSpecial, else 1 + the value's offset (angle from 0, length from `low`).
+    const double lengths = any_length ? static_cast<double>(high) - static_cast<double>(low) + 2.0 : 1.0;
+    const double keys = (static_cast<double>(angle_cells_) + 1.0) * lengths;
+    if (!(keys <= 4.0 * static_cast<double>(entries_.size()) + 1024.0)) {
+      std::sort(entries_.begin(), entries_.end());
+      return;
+    }
+    const std::size_t length_keys = static_cast<std::size_t>(lengths);
+    const auto key = [&](const Cell& c) {
+      const std::size_t a = c.angle == kSpecial ? 0 : static_cast<std::size_t>(c.angle) + 1;
+      const std::size_t l = c.length == kSpecial ? 0 : static_cast<std::size_t>(c.length - low) + 1;
+      return a * length_keys + l;
+    };
+    std::vector<std::uint32_t> start(static_cast<std::size_t>(keys) + 1, 0);
+    for (const Entry& e : entries_) ++start[key(e.cell) + 1];
+    for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+    std::vector<Entry> sorted(entries_.size());
+    for (const Entry& e : entries_) sorted[start[key(e.cell)]++] = e;
+    entries_ = std::move(sorted);
+  }
+
   /// Appends to neighbours_ the ranges of `cell` and of each neighbouring cell (each once).
   void find_neighbour_ranges(const Cell& cell) {
     std::array<Cell, 9> cells;
@@ -117,12 +147,21 @@ class SignatureCells {
     }
   }
 
+  /// fmod(fmod(x, 360) + 360, 360), bit for bit, without fmod where it is a no-op or a
+  /// subtraction (fmod is exact: for 0 <= x < 360 it is x, for 360 <= x < 720 it is x - 360,
+  /// which is exact too). Angles of junctions are in (-180, 180]: the fast paths.
+  static double wrap_360(double x) {
+    const double inner = x >= 0.0 && x < 360.0 ? x : std::fmod(x, 360.0);
+    const double shifted = inner + 360.0;
+    return shifted >= 360.0 && shifted < 720.0 ? shifted - 360.0 : std::fmod(shifted, 360.0);
+  }
+
   Cell cell_of(const model::Junction& junction) const {
     Cell cell;
     if (!std::isfinite(junction.angle_deg)) {
       cell.angle = kSpecial;
     } else {
-      const double shifted = std::fmod(std::fmod(junction.angle_deg + 180.0, 360.0) + 360.0, 360.0);  // [0, 360)
+      const double shifted = wrap_360(junction.angle_deg + 180.0);  // [0, 360)
       const double width = 360.0 / static_cast<double>(angle_cells_);
       cell.angle = std::min(static_cast<std::int64_t>(shifted / width), angle_cells_ - 1);
     }
