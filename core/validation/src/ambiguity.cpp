@@ -121,9 +121,16 @@ class SignatureCells {
     std::vector<std::uint32_t> start(static_cast<std::size_t>(keys) + 1, 0);
     for (const Entry& e : entries_) ++start[key(e.cell) + 1];
     for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
-    std::vector<Entry> sorted(entries_.size());
-    for (const Entry& e : entries_) sorted[start[key(e.cell)]++] = e;
-    entries_ = std::move(sorted);
+    // Each entry's place (stable: in junction order within a key), then the permutation applied
+    // in place, cycle by cycle (no second array of entries: this is a large part of the peak).
+    std::vector<std::uint32_t> place(entries_.size());
+    for (std::size_t i = 0; i < entries_.size(); ++i) place[i] = start[key(entries_[i].cell)]++;
+    for (std::size_t i = 0; i < entries_.size(); ++i)
+      while (place[i] != i) {
+        const std::uint32_t target = place[i];
+        std::swap(entries_[i], entries_[target]);
+        std::swap(place[i], place[target]);
+      }
   }
 
   /// Appends to neighbours_ the ranges of `cell` and of each neighbouring cell (each once).
