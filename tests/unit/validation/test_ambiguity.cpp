@@ -171,3 +171,59 @@ TEST(Ambiguity, ReportCarriesTheChecksAnalysis) {
   const auto without = routegraph::validation::validate(g, "topology.*");
   EXPECT_FALSE(without.ambiguity);
 }
+
+// The signature cells are counting-sorted when their keys are few and comparison-sorted
+// otherwise (ambiguity.cpp, sort_entries). A tail with a 1e-300 m corridor spreads the length
+// cells over about 4,300 values (19 angle cells x 4,300 keys > 4 x junctions + 1,024): the
+// comparison sort; the wings alone use the counting sort. The wings' results must not change.
+TEST(Ambiguity, BothSortsOfTheSignatureCellsAgree) {
+  const Graph wings = symmetric_wings();
+  Graph with_tail = wings;
+  with_tail.nodes.push_back(node("t0", 500, 500));
+  with_tail.nodes.push_back(node("t1", 0, 0));
+  with_tail.nodes.push_back(node("t2", 1e-300, 0));
+  with_tail.corridors.push_back(corridor("t0t1", "t0", "t1"));
+  with_tail.corridors.push_back(corridor("t1t2", "t1", "t2"));
+  const Topology a(wings), b(with_tail);
+  const auto ra = analyse_ambiguity(a), rb = analyse_ambiguity(b);
+  std::vector<std::string> labels;
+  for (std::size_t j = 0; j < a.junction_count(); ++j) labels.push_back(a.junction_label(static_cast<routegraph::model::JunctionIndex>(j)));
+  EXPECT_EQ(by_label(a, ra.corners_needed, labels), by_label(b, rb.corners_needed, labels));
+  EXPECT_EQ(by_label(a, ra.confusable_with, labels), by_label(b, rb.confusable_with, labels));
+  const auto group_labels = [](const Topology& t, const routegraph::validation::AmbiguityResult& r) {
+    std::set<std::vector<std::string>> groups;
+    for (const auto& group : r.groups) {
+      std::vector<std::string> members;
+      for (auto j : group.members)
+        if (t.junction_label(j)[0] != 't') members.push_back(t.junction_label(j));
+      if (!members.empty()) groups.insert(members);
+    }
+    return groups;
+  };
+  EXPECT_EQ(group_labels(a, ra), group_labels(b, rb));
+  EXPECT_FALSE(ra.groups.empty());
+}
+
+// validate --json lists every member of a group; the text output does not, and asks for none
+// (Options::group_members = false): the same issues, members left empty.
+TEST(Ambiguity, GroupMembersCanBeLeftOut) {
+  const Graph g = symmetric_wings();
+  routegraph::validation::Options without;
+  without.group_members = false;
+  const auto full = routegraph::validation::validate(g, "", {});
+  const auto bare = routegraph::validation::validate(g, "", without);
+  ASSERT_EQ(full.issues.size(), bare.issues.size());
+  std::size_t groups = 0;
+  for (std::size_t i = 0; i < full.issues.size(); ++i) {
+    EXPECT_EQ(full.issues[i].check_id, bare.issues[i].check_id);
+    EXPECT_EQ(full.issues[i].element_id, bare.issues[i].element_id);
+    EXPECT_EQ(full.issues[i].message, bare.issues[i].message);
+    EXPECT_TRUE(bare.issues[i].members.empty());
+    if (full.issues[i].check_id == "ambiguity.indistinguishable") {
+      ++groups;
+      ASSERT_FALSE(full.issues[i].members.empty());
+      EXPECT_EQ(full.issues[i].members.front(), full.issues[i].element_id);
+    }
+  }
+  EXPECT_GT(groups, 0u);
+}

@@ -178,6 +178,28 @@ TEST(Checks, DuplicateParallel) {
   EXPECT_THAT(list[0].message, HasSubstr("'ab'"));
 }
 
+// Corridors with both nodes are grouped by node indices, those with a missing node by ids;
+// the reports come in corridor order either way.
+TEST(Checks, DuplicateParallelAlsoBetweenMissingNodesInCorridorOrder) {
+  Graph g = clean_graph();
+  Corridor ghost1 = corridor("g1", "a", "ghost");
+  ghost1.measured_length = 10.0;
+  Corridor ghost2 = corridor("g2", "ghost", "a");
+  ghost2.measured_length = 10.5;
+  Corridor other = corridor("g3", "ag", "host");  // "a" + "ghost" spelt alike: another pair
+  other.measured_length = 10.0;
+  g.corridors.push_back(ghost1);
+  g.corridors.push_back(corridor("ab2", "b", "a"));
+  g.corridors.push_back(other);
+  g.corridors.push_back(ghost2);
+  const auto list = issues(g, "corridor.duplicate_parallel");
+  ASSERT_EQ(list.size(), 2u);
+  EXPECT_EQ(list[0].element_id, "ab2");
+  EXPECT_THAT(list[0].message, HasSubstr("like corridor 'ab'"));
+  EXPECT_EQ(list[1].element_id, "g2");
+  EXPECT_THAT(list[1].message, HasSubstr("joins 'a' and 'ghost' like corridor 'g1'"));
+}
+
 TEST(Checks, UnreachableNodes) {
   Graph g = clean_graph();
   g.nodes.push_back(node("x", 100, 100));  // isolated
