@@ -115,7 +115,11 @@ std::vector<Crossing> intersect(const std::vector<TaggedPolyline>& polylines, co
     crossings.push_back({std::min(line_a.tag, line_b.tag), std::max(line_a.tag, line_b.tag), *point});
   };
   // Closed boxes: touching boxes (a T, a horizontal and a vertical segment) are candidates too.
-  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), on_candidate, std::ptrdiff_t(10),
+  // Cutoff (below it CGAL scans instead of splitting further): 1000, not CGAL's default 10:
+  // 6 % fewer instructions for all of `validate` on a 100k-node street grid (issue 18,
+  // docs/performance.md). The pairs reported are the same; only their order changes, and the
+  // crossings are sorted below.
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), on_candidate, std::ptrdiff_t(1000),
                                 CGAL::Box_intersection_d::CLOSED);
 
   // Deterministic order; a meeting at an interior vertex is found by two segments: keep one.
