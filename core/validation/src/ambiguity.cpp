@@ -108,7 +108,7 @@ class SignatureCells {
     // Keys: 0 for kSpecial, else 1 + the value's offset (angle from 0, length from `low`).
     const double lengths = any_length ? static_cast<double>(high) - static_cast<double>(low) + 2.0 : 1.0;
     const double keys = (static_cast<double>(angle_cells_) + 1.0) * lengths;
-    if (!(keys <= 4.0 * static_cast<double>(entries_.size()) + 1024.0)) {
+    if (!(keys <= 4.0 * static_cast<double>(entries_.size()) + 1024.0) || keys >= 4294967295.0) {  // keys fit 32 bits
       std::sort(entries_.begin(), entries_.end());
       return;
     }
@@ -118,19 +118,21 @@ class SignatureCells {
       const std::size_t l = c.length == kSpecial ? 0 : static_cast<std::size_t>(c.length - low) + 1;
       return a * length_keys + l;
     };
+    // Keys per junction (entries_ is in junction order), the junctions in key order (stable:
+    // junction order within a key), then entries_ rewritten front to back from the keys (no
+    // second array of entries, no random swaps of them: both cost at a million junctions).
+    std::vector<std::uint32_t> key_of(entries_.size());
     std::vector<std::uint32_t> start(static_cast<std::size_t>(keys) + 1, 0);
-    for (const Entry& e : entries_) ++start[key(e.cell) + 1];
+    for (std::size_t j = 0; j < entries_.size(); ++j) ++start[(key_of[j] = static_cast<std::uint32_t>(key(entries_[j].cell))) + 1];
     for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
-    // Each entry's place (stable: in junction order within a key), then the permutation applied
-    // in place, cycle by cycle (no second array of entries: this is a large part of the peak).
-    std::vector<std::uint32_t> place(entries_.size());
-    for (std::size_t i = 0; i < entries_.size(); ++i) place[i] = start[key(entries_[i].cell)]++;
-    for (std::size_t i = 0; i < entries_.size(); ++i)
-      while (place[i] != i) {
-        const std::uint32_t target = place[i];
-        std::swap(entries_[i], entries_[target]);
-        std::swap(place[i], place[target]);
-      }
+    std::vector<JunctionIndex> order(entries_.size());
+    for (std::size_t j = 0; j < entries_.size(); ++j) order[start[key_of[j]]++] = static_cast<JunctionIndex>(j);
+    for (std::size_t p = 0; p < entries_.size(); ++p) {
+      const std::uint32_t k = key_of[order[p]];
+      const std::size_t a = k / length_keys, l = k % length_keys;
+      entries_[p] = {Cell{a == 0 ? kSpecial : static_cast<std::int64_t>(a) - 1, l == 0 ? kSpecial : low + static_cast<std::int64_t>(l) - 1},
+                     order[p]};
+    }
   }
 
   /// Appends to neighbours_ the ranges of `cell` and of each neighbouring cell (each once).
