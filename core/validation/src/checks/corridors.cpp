@@ -1,6 +1,7 @@
 // Per-corridor checks: lengths, widths, geometry ends, loops and duplicates.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <unordered_map>
 
 #include "checks.hpp"
@@ -65,9 +66,9 @@ void geometry_endpoint_mismatch(const CheckContext& context) {
       context.report(Severity::error, corridor.id, "geometry has a single point; it needs at least its two end points");
       continue;
     }
-    for (const auto& [end, node_id, point] : {std::tuple{"starts", &corridor.from, geometry.front()},
-                                              std::tuple{"ends", &corridor.to, geometry.back()}}) {
-      const auto node = context.topology.find_node(*node_id);
+    const auto& nodes = nodes_of(context, corridor);
+    for (const auto& [end, node_id, point, node] : {std::tuple{"starts", &corridor.from, geometry.front(), nodes.from},
+                                                    std::tuple{"ends", &corridor.to, geometry.back(), nodes.to}}) {
       if (!node) continue;  // reference.dangling_node
       const double distance = (point - context.topology.node_position(*node)).norm();
       if (distance <= tolerance) continue;  // NaN falls through: reported too
@@ -103,23 +104,58 @@ void self_loop(const CheckContext& context) {
 void duplicate_parallel(const CheckContext& context) {
   const double ratio = context.options.parallel_length_ratio;
   const auto& corridors = context.graph.corridors;
-  // Corridors grouped by their unordered pair of end nodes (key length-prefixed, so that the
-  // pairs ("ab", "c") and ("a", "bc") differ).
-  std::unordered_map<std::string, std::vector<std::pair<std::size_t, double>>> by_ends;  // corridor, length
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::vector<double> lengths(corridors.size(), 0.0);
+  std::vector<std::size_t> like(corridors.size(), kNone);  // the earlier corridor it duplicates
+  // The first earlier corridor of the same group with nearly the same length.
+  const auto find_like = [&](std::size_t corridor, auto&& earlier_members) {
+    for (std::size_t earlier : earlier_members) {
+      const double other = lengths[earlier], length = lengths[corridor];
+      if (std::fabs(other - length) > ratio * std::max(other, length)) continue;
+      like[corridor] = earlier;
+      return;
+    }
+  };
+  // Corridors grouped by their unordered pair of end nodes: by node indices when both nodes
+  // exist (an id names one node, the first of its name, so index pairs and id pairs agree:
+  // sorted, each group's members in corridor order), by ids otherwise (a length-prefixed key,
+  // so that the pairs ("ab", "c") and ("a", "bc") differ; an id without a node never equals one
+  // with a node).
+  std::vector<std::pair<std::uint64_t, std::size_t>> by_nodes;  // key, corridor
+  std::unordered_map<std::string, std::vector<std::size_t>> by_ids;
+  by_nodes.reserve(corridors.size());
   for (std::size_t i = 0; i < corridors.size(); ++i) {
     const model::Corridor& corridor = corridors[i];
     const auto length = effective_length(context, corridor);
     if (!length || !positive_finite(*length)) continue;
-    const auto& [low, high] = std::minmax(corridor.from, corridor.to);
-    auto& group = by_ends[std::to_string(low.size()) + ":" + low + high];
-    for (const auto& [earlier, other] : group) {
-      if (std::fabs(other - *length) > ratio * std::max(other, *length)) continue;
-      context.report(Severity::warning, corridor.id,
-                     "joins '" + low + "' and '" + high + "' like corridor '" + corridors[earlier].id +
-                         "', with nearly the same length (" + metres(*length) + " vs " + metres(other) + ")");
-      break;  // one report per corridor
+    lengths[i] = *length;
+    const auto& [from, to] = nodes_of(context, corridor);
+    if (from && to) {
+      by_nodes.emplace_back((static_cast<std::uint64_t>(std::min(*from, *to)) << 32) | std::max(*from, *to), i);
+    } else {
+      const auto& [low, high] = std::minmax(corridor.from, corridor.to);
+      auto& group = by_ids[std::to_string(low.size()) + ":" + low + high];
+      find_like(i, group);
+      group.push_back(i);
     }
-    group.emplace_back(i, *length);
+  }
+  std::sort(by_nodes.begin(), by_nodes.end());
+  for (std::size_t begin = 0; begin < by_nodes.size();) {
+    std::size_t end = begin + 1;
+    while (end < by_nodes.size() && by_nodes[end].first == by_nodes[begin].first) ++end;
+    for (std::size_t m = begin + 1; m < end; ++m) {
+      std::vector<std::size_t> earlier;
+      for (std::size_t e = begin; e < m; ++e) earlier.push_back(by_nodes[e].second);
+      find_like(by_nodes[m].second, earlier);
+    }
+    begin = end;
+  }
+  for (std::size_t i = 0; i < corridors.size(); ++i) {  // one report per corridor, in corridor order
+    if (like[i] == kNone) continue;
+    const auto& [low, high] = std::minmax(corridors[i].from, corridors[i].to);
+    context.report(Severity::warning, corridors[i].id,
+                   "joins '" + low + "' and '" + high + "' like corridor '" + corridors[like[i]].id +
+                       "', with nearly the same length (" + metres(lengths[i]) + " vs " + metres(lengths[like[i]]) + ")");
   }
 }
 
