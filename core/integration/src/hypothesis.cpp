@@ -10,9 +10,6 @@
 #include "routegraph/model/planar.hpp"
 
 namespace routegraph::integration::detail {
-namespace {
-
-constexpr double kMinLog = -700.0;  // log of a factor that is as good as zero
 
 double wrap_deg(double a) {
   a = std::fmod(a + 180.0, 360.0);
@@ -37,6 +34,10 @@ double length_fit(const IntegratorOptions& o, double measured, double expected) 
 double angle_fit(const IntegratorOptions& o, double a_deg, double b_deg) {
   return o.localizer.angle(std::fabs(wrap_deg(a_deg - b_deg)));
 }
+
+namespace {
+
+constexpr double kMinLog = -700.0;  // log of a factor that is as good as zero
 
 /// Whether place `at` has a corridor within 30 deg of the direction towards place `towards`.
 bool parallel_corridor(const Hypothesis& h, int at, int towards) {
@@ -85,22 +86,6 @@ double passing_factor(const Hypothesis& h, const std::vector<Passed>& passed, co
   for (const Passed& p : passed)
     f *= h.places[p.place].dead_end ? o.localizer.phantom_factor : o.localizer.missed_junction_factor;
   return f;
-}
-
-void add_link(Hypothesis& h, int a, int b, double length, double width) {
-  if (a == b || a < 0 || b < 0) return;
-  const int e = h.find_edge(a, b);
-  if (e < 0) {
-    h.edges.push_back({std::min(a, b), std::max(a, b), length, 1.0, width, width > 0 ? 1.0 : 0.0, {}});
-    return;
-  }
-  Edge& edge = h.edges[e];
-  edge.length = (edge.weight * edge.length + length) / (edge.weight + 1.0);
-  edge.weight += 1.0;
-  if (width > 0) {
-    edge.width = (edge.width_weight * edge.width + width) / (edge.width_weight + 1.0);
-    edge.width_weight += 1.0;
-  }
 }
 
 /// A straight segment through `chain` (place indices, in driving order) measured `measured`
@@ -225,11 +210,6 @@ struct Context {
   }
 };
 
-void push(std::vector<Hypothesis>& out, Hypothesis&& h, double factor) {
-  h.log_weight += std::max(kMinLog, std::log(std::max(factor, 1e-300)));
-  out.push_back(std::move(h));
-}
-
 void closure(const Context& c, int q, std::vector<Hypothesis>& out) {
   const Hypothesis& h = c.h;
   const IntegratorOptions& o = c.o;
@@ -259,6 +239,7 @@ void closure(const Context& c, int q, std::vector<Hypothesis>& out) {
   add_passed_visits(n, passed, c.corner, (target - h.start).norm());
   n.visits.push_back({c.corner.odometer, q});
   n.closures.push_back(c.corner.index);
+  add_step(n, c.corner, q, false);
   update_stub(n, q, false, c.corner, o);
   // Re-anchor: after a segment of some length the heading is corrected too (the chord between
   // two known places is a better direction than the odometry's).
@@ -284,8 +265,10 @@ void new_place(const Context& c, const std::vector<std::pair<double, int>>& near
   Hypothesis n = h;
   const int id = static_cast<int>(n.places.size());
   n.places.push_back({c.p, 1.0, {}, std::fabs(c.corner.angle_deg) >= o.uturn_deg});
-  if (split_corridor_at(n, id, h.loose ? -1 : h.last, o)) factor *= o.on_corridor_factor;
+  const bool split = split_corridor_at(n, id, h.loose ? -1 : h.last, o);
+  if (split) factor *= o.on_corridor_factor;
   const auto passed = passed_places(h, h.start, c.p, h.loose ? -1 : h.last, -1, o);
+  add_step(n, c.corner, id, !h.loose && h.last >= 0 && passed.empty() && !split);
   factor *= passing_factor(h, passed, o);
   const auto chain = c.chain_to(id, passed);
   const ChainFit fit = chain_fit(n, chain);
@@ -307,6 +290,7 @@ void same_place(const Context& c, std::vector<Hypothesis>& out) {
   if (factor < 1e-3) return;
   Hypothesis n = c.h;
   n.visits.push_back({c.corner.odometer, n.last});
+  add_step(n, c.corner, n.last, false);
   n.start = c.p;
   push(out, std::move(n), factor);
 }
@@ -324,6 +308,7 @@ void uturn(const Context& c, std::vector<Hypothesis>& out) {
     }
   }
   Hypothesis n = h;
+  add_step(n, c.corner, -1, false);
   n.loose = true;
   n.start = c.p;
   n.drift_m += c.corner.length;
@@ -331,6 +316,33 @@ void uturn(const Context& c, std::vector<Hypothesis>& out) {
 }
 
 }  // namespace
+
+void add_link(Hypothesis& h, int a, int b, double length, double width) {
+  if (a == b || a < 0 || b < 0) return;
+  const int e = h.find_edge(a, b);
+  if (e < 0) {
+    h.edges.push_back({std::min(a, b), std::max(a, b), length, 1.0, width, width > 0 ? 1.0 : 0.0, {}});
+    return;
+  }
+  Edge& edge = h.edges[e];
+  edge.length = (edge.weight * edge.length + length) / (edge.weight + 1.0);
+  edge.weight += 1.0;
+  if (width > 0) {
+    edge.width = (edge.width_weight * edge.width + width) / (edge.width_weight + 1.0);
+    edge.width_weight += 1.0;
+  }
+}
+
+void add_step(Hypothesis& h, const CornerEvent& corner, int place, bool fresh) {
+  constexpr std::size_t kKept = 8;  // IntegratorOptions::sequence_segments + 1 at most are needed
+  if (h.steps.size() == kKept) h.steps.erase(h.steps.begin());
+  h.steps.push_back({corner.index, place, corner.length, corner.angle_deg, fresh});
+}
+
+void push(std::vector<Hypothesis>& out, Hypothesis&& h, double factor) {
+  h.log_weight += std::max(kMinLog, std::log(std::max(factor, 1e-300)));
+  out.push_back(std::move(h));
+}
 
 Vec2 Hypothesis::to_map(const Vec2& odom) const { return rotate(odom, phi) + shift; }
 
@@ -363,6 +375,10 @@ std::vector<Hypothesis> branch(const Hypothesis& h, const CornerEvent& corner, c
     return out;
   }
   new_place(c, near, out);
+  if (options.sequence_segments >= options.min_sequence_segments) {
+    const Hypothesis fresh = out.front();
+    sequence_closure(fresh, corner, options, out);
+  }
   std::size_t tried = 0;
   for (const auto& [fit, q] : near) {
     if (tried == options.candidates) break;

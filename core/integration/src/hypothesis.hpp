@@ -42,6 +42,17 @@ struct CornerEvent {
   bool first = false;
 };
 
+/// How one corner was explained (the recent ones, for matching corner sequences).
+struct Step {
+  std::size_t corner = 0;  // CornerEvent::index
+  int place = -1;          // place at the corner, -1 for a U-turn in a corridor
+  double length = 0.0;     // metres, the incoming segment
+  double angle_deg = 0.0;  // turn at the corner
+  // The corner made a new place, straight from the previous step's place (no place passed on
+  // the way, no corridor split): a candidate for being re-explained by a known path.
+  bool fresh = false;
+};
+
 struct Hypothesis {
   std::vector<Place> places;
   std::vector<Edge> edges;
@@ -60,9 +71,34 @@ struct Hypothesis {
   Vec2 stub_dir{0.0, 0.0};        // unit vector from the stub place towards the start
   double stub_m = 0.0;            // metres from the stub place to the start
 
+  std::vector<Step> steps;        // the last few corners' explanations, oldest first
+
   Vec2 to_map(const Vec2& odom) const;
   int find_edge(int a, int b) const;  // index or -1
 };
+
+// Shared by the explanations (hypothesis.cpp) and the sequence closure (sequence.cpp).
+double wrap_deg(double a);                     // degrees into [-180, 180)
+double direction_deg(const Vec2& v);           // degrees, atan2
+Vec2 rotate(const Vec2& v, double phi);        // by phi radians
+/// The localizer's length fit: measured vs expected corridor length (metres), (0, 1].
+double length_fit(const IntegratorOptions& o, double measured, double expected);
+/// The localizer's angle fit between two directions or turns (degrees), (0, 1].
+double angle_fit(const IntegratorOptions& o, double a_deg, double b_deg);
+/// Adds a corridor a-b measured `length` metres (width 0 = unknown), or averages into it.
+void add_link(Hypothesis& h, int a, int b, double length, double width);
+/// Appends `h` to `out` with log(factor) added to its log weight.
+void push(std::vector<Hypothesis>& out, Hypothesis&& h, double factor);
+/// Records how `h` explained `corner` in h.steps (keeps the last few).
+void add_step(Hypothesis& h, const CornerEvent& corner, int place, bool fresh);
+
+/// The sequence closure: if the last corners of `h`, new places made one after the other, fit
+/// one path of known corridors much better than any other (the localizer's length and angle
+/// fits, IntegratorOptions::sequence_*), the branch in which they are that path: the new places
+/// merged into the known ones, corners re-assigned, the map re-anchored at the last. Appended
+/// to `out`; nothing if no path is clear enough.
+void sequence_closure(const Hypothesis& h, const CornerEvent& corner, const IntegratorOptions& options,
+                      std::vector<Hypothesis>& out);
 
 /// Every way `h` can explain `corner`, each with its log weight updated (not normalised).
 std::vector<Hypothesis> branch(const Hypothesis& h, const CornerEvent& corner, const IntegratorOptions& options);

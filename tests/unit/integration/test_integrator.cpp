@@ -108,7 +108,33 @@ TEST(Integrator, FigureEight) {
   expect_places_at(g, truth, 3.0);
   EXPECT_EQ(g.corridors.size(), 8u);
   EXPECT_EQ(cycle_rank(g), 2);
-  EXPECT_EQ(integrator.closures_undone(), 0u);
+  // The two squares are look-alikes by their corners (same lengths, same turns, same headings):
+  // on entering the second, its first corners may be merged into the first square for a while;
+  // the positions of the following corners undo that. Most closures stay.
+  EXPECT_GT(integrator.closures_made(), 2 * integrator.closures_undone());
+}
+
+TEST(Integrator, CornerSequenceAloneClosesTheLoop) {
+  // No single corner may close a loop here (candidates 0): only the sequence closure can, when
+  // the last three corners (lengths 40, 20, 40 m and two right turns) fit one known path. On a
+  // 40 x 20 m rectangle the path B C D and the path D A B have the same lengths and turns; only
+  // their headings (and the position gate) tell them apart, so the margin decides too.
+  const std::vector<Vec2> rectangle{{0, 0}, {40, 0}, {40, -20}, {0, -20}};
+  const auto samples = drive_through(laps(rectangle, 3));
+  integration::IntegratorOptions only_sequence;
+  only_sequence.candidates = 0;
+  integration::IntegratorOptions neither = only_sequence;
+  neither.sequence_segments = 0;  // the sequence closure switched off too
+  Integrator with(only_sequence), without(neither);
+  run(with, samples);
+  run(without, samples);
+  const model::Graph g = with.graph();
+  EXPECT_EQ(g.nodes.size(), 4u);
+  EXPECT_EQ(g.corridors.size(), 4u);
+  expect_places_at(g, rectangle, 3.0);
+  EXPECT_GE(with.closures_made(), 6u);
+  EXPECT_EQ(without.closures_made(), 0u);
+  EXPECT_GE(without.graph().nodes.size(), 10u);  // a new place at every corner
 }
 
 TEST(Integrator, UnknownWingIsAddedToASeedGraph) {

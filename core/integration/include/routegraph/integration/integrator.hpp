@@ -50,9 +50,26 @@ struct IntegratorOptions {
   /// Metres: a known place this close to a straight segment (between its ends) was passed
   /// without a corner (a missed junction, costing LocalizerOptions::missed_junction_factor).
   double lateral_m = 2.0;
-  /// Map hypotheses kept after each corner, and closure candidates tried per hypothesis.
-  std::size_t max_hypotheses = 12;
+  /// Map hypotheses kept after each corner, and closure candidates tried per hypothesis. 30:
+  /// with the sequence closure, fewer wrong closures than 12 on the simulated campus drives (seeds
+  /// 4-7; 12 was the default before it).
+  std::size_t max_hypotheses = 30;
   std::size_t candidates = 4;
+  /// Sequence closure (docs/place-integration.md): when the last corners were new places made
+  /// one after the other, their segments (lengths) and turns (angles) are matched against paths
+  /// of known corridors with the localizer's fits; the new places are merged into the path's
+  /// places if the product of its fits is at least sequence_min_fit (0, 1] and sequence_margin
+  /// (>= 1) times that of any other path ending within sequence_gate position tolerances of the
+  /// corner. Segments matched: at most sequence_segments (<= 7; below min_sequence_segments, >= 1,
+  /// switches it off). 3 segments, 0.8 and 10: of min fits 0.8, 0.9 and 0.95 the same on the
+  /// simulated drives (seeds 4-7); the position gate 3 was better there than requiring the
+  /// path's end within one tolerance (which avoids a look-alike merge that is later undone).
+  std::size_t sequence_segments = 3;
+  std::size_t min_sequence_segments = 2;
+  double sequence_min_fit = 0.8;
+  double sequence_margin = 10.0;
+  /// Paths ending farther than this many position tolerances from the corner do not count.
+  double sequence_gate = 3.0;
   /// Degrees: corners turning at least this much turn the robot around; they may be a U-turn
   /// in a corridor, which is no place.
   double uturn_deg = 150.0;
