@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "routegraph/model/planar.hpp"
 
@@ -244,8 +243,7 @@ void closure(const Context& c, int q, std::vector<Hypothesis>& out) {
   // Re-anchor: after a segment of some length the heading is corrected too (the chord between
   // two known places is a better direction than the odometry's).
   if (c.corner.length >= 3.0 && c.has_direction)
-    n.phi += std::remainder(model::deg_to_rad(direction_deg(target - h.start) - direction_deg(c.measured)),
-                            2.0 * std::numbers::pi);
+    n.phi += model::wrap_angle(model::deg_to_rad(direction_deg(target - h.start) - direction_deg(c.measured)));
   n.shift = target - rotate(c.corner.odom, n.phi);
   Place& place = n.places[q];
   place.pos = (place.weight * place.pos + c.p) / (place.weight + 1.0);

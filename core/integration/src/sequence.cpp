@@ -5,7 +5,6 @@
 // path, and no other nearly as well, say a lot.
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "hypothesis.hpp"
 #include "routegraph/model/planar.hpp"
@@ -164,8 +163,7 @@ bool match_tail(const Hypothesis& h, std::size_t m, const CornerEvent& corner, c
   for (const std::size_t c : tail.corners) n.closures.push_back(c);
   // Re-anchor on the last segment: its measured direction becomes the known corridor's.
   const Vec2 end = n.places[q[m]].pos;
-  n.phi += std::remainder(model::deg_to_rad(direction_deg(end - n.places[q[m - 1]].pos) - tail.directions[m]),
-                          2.0 * std::numbers::pi);
+  n.phi += model::wrap_angle(model::deg_to_rad(direction_deg(end - n.places[q[m - 1]].pos) - tail.directions[m]));
   n.shift = end - rotate(corner.odom, n.phi);
   n.last = q[m];
   n.loose = false;
