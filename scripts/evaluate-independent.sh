@@ -10,7 +10,9 @@
 #   ROUTEGRAPH_BIN (build/editor-cli/routegraph), ROUTEGRAPH_SHARED_DATA (../shared/data),
 #   EVALUATE_BUILDINGS (all: csail intel aces freiburg-101 freiburg-campus),
 #   EVALUATE_MODELS ("acceptance b21"), EVALUATE_ORIGINS ("map authored trajectory"),
-#   EVALUATE_ENGINE (routeloc: the paper's corner matching; shape: the path-shape filter).
+#   EVALUATE_ENGINE (routeloc: the paper's corner matching; shape: the path-shape filter),
+#   EVALUATE_ROWS=1 also writes each run's scored samples (`check --rows`) beside its JSON report,
+#   for scripts/confident-wrong.py.
 # Maps of the buildings without one are ray-traced from their corrected logs by
 # ../shared/tools/gridmap.py (needs Debian's python3 with python3-numpy) and kept in WORKDIR, so
 # a second run with the same WORKDIR skips them. Per-run JSON reports stay in WORKDIR/runs.
@@ -25,6 +27,7 @@ buildings=${EVALUATE_BUILDINGS:-csail intel aces freiburg-101 freiburg-campus}
 models=${EVALUATE_MODELS:-acceptance b21}
 origins=${EVALUATE_ORIGINS:-map authored trajectory}
 engine=${EVALUATE_ENGINE:-routeloc}
+rows_of() { [ "${EVALUATE_ROWS:-0}" = 1 ] && echo "--rows ${1%.json}.rows.csv"; true; }
 python=/usr/bin/python3  # Debian's, which has numpy (a python3 earlier on PATH may not)
 mkdir -p "$work/maps" "$work/graphs" "$work/runs"
 
@@ -110,14 +113,15 @@ for b in $buildings; do
         drive=$work/runs/$b-$model-$seed.log
         [ -f "$drive" ] || "$rg" -q degrade "$log" --seed "$seed" $(degrade_options "$model") -o "$drive"
         report=$work/runs/$b-$origin-$model-$seed-$engine.json
-        "$rg" -q check "$graph" "$drive" --truth "$log" --engine "$engine" --json "$report" || true
+        "$rg" -q check "$graph" "$drive" --truth "$log" --engine "$engine" --json "$report" $(rows_of "$report") || true
         reports+=("$report")
       done
       summarise "$b" "$label" "$model" "corrected log + degrade, seeds $(echo $seeds | tr ' ' ',')" "${reports[@]}"
     done
     if [ "$b" = csail ] && [ -f "$data/mit-csail.clf" ]; then
       report=$work/runs/csail-$origin-raw-$engine.json
-      "$rg" -q check "$graph" "$data/mit-csail.clf" --truth "$log" --pair scans --engine "$engine" --json "$report" || true
+      "$rg" -q check "$graph" "$data/mit-csail.clf" --truth "$log" --pair scans --engine "$engine" --json "$report" \
+        $(rows_of "$report") || true
       summarise "$b" "$label" "real b21 odometry" "raw mit-csail.clf" "$report"
     fi
   done

@@ -1,4 +1,5 @@
 // routegraph check GRAPH DRIVE --truth TRUTH [--pair MODE] [--kidnap-at T] [--json FILE] [--svg FILE] [--map-svg FILE]
+//                  [--rows FILE]
 // Localizes DRIVE on GRAPH from a uniform belief and scores the run against the ground truth.
 #include <cmath>
 #include <iostream>
@@ -18,11 +19,11 @@ namespace routegraph::cli {
 namespace {
 
 struct CheckOptions {
-  std::string graph, drive, truth, json, svg, map_svg, pair = "auto";
+  std::string graph, drive, truth, json, svg, map_svg, rows, pair = "auto";
   double kidnap_at = std::numeric_limits<double>::quiet_NaN();
   double confident = localization::LocalizerOptions{}.confident;
   bool skip_bad_lines = false;
-  std::string engine = "routeloc";
+  std::string engine = "crosscheck";
 };
 
 struct Run {
@@ -185,6 +186,7 @@ int run_check(const CheckOptions& options, const Context& context) {
     outputs.stage(options.svg, evaluation::deviation_svg(r.all, "Localization error over time: " + options.drive,
                                                          r.start_t + options.kidnap_at));
   if (!options.map_svg.empty()) outputs.stage(options.map_svg, map_svg(graph, r));
+  if (!options.rows.empty()) outputs.stage(options.rows, evaluation::rows_csv(topology, r.trace, r.all));
   outputs.commit();
   if (!context.quiet) print_summary(r);
   return r.all.converged ? kExitOk : kExitFailure;
@@ -206,6 +208,7 @@ Registration register_check(CLI::App& app, const Context& context) {
         sub.add_option("--json", o.json, "write the results as JSON");
         sub.add_option("--svg", o.svg, "write the error-over-time plot (SVG)");
         sub.add_option("--map-svg", o.map_svg, "write truth and estimate over the graph (SVG)");
+        sub.add_option("--rows", o.rows, "write every scored sample: truth, estimate, confidence, right (CSV)");
         sub.add_option("--confident", o.confident, "confidence at which the robot counts as localized")
             ->check(CLI::Range(0.0, 1.0));
         sub.add_flag("--skip-bad-lines", o.skip_bad_lines, "skip malformed drive lines instead of failing");

@@ -229,3 +229,41 @@ std::string deviation_svg(const Evaluation& evaluation, const std::string& title
 }
 
 }  // namespace routegraph::evaluation
+
+namespace routegraph::evaluation {
+
+std::string rows_csv(const model::Topology& topology, const localization::Trace& trace, const Evaluation& evaluation) {
+  std::string out =
+      "t,true_x,true_y,true_corridor_from,true_corridor_to,x,y,corridor_from,corridor_to,offset,confidence,localized,"
+      "right,error_m,along_m,across_m,true_distance_m\n";
+  const auto corridor = [&](model::DirectedIndex d) {
+    if (d == model::kNone) return std::string(",");
+    const model::DirectedCorridor& c = topology.corridor(d);
+    return localization::csv_field(topology.node_id(c.from)) + "," + localization::csv_field(topology.node_id(c.to));
+  };
+  const auto number = [](double v, const char* format) {
+    if (!std::isfinite(v)) return std::string();
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, format, v);
+    return std::string(buffer);
+  };
+  for (const RowScore& row : evaluation.rows) {
+    const auto& estimate = trace.rows.at(row.row).estimate;
+    out += number(row.t, "%.3f") + "," + number(row.truth.x, "%.3f") + "," + number(row.truth.y, "%.3f") + "," +
+           corridor(row.truth_corridor) + ",";
+    if (estimate) {
+      const double error = std::hypot(estimate->position.x() - row.truth.x, estimate->position.y() - row.truth.y);
+      out += number(estimate->position.x(), "%.3f") + "," + number(estimate->position.y(), "%.3f") + "," +
+             corridor(estimate->corridor) + "," + number(estimate->offset, "%.3f") + "," +
+             number(estimate->confidence, "%.4f") + "," + (row.localized ? "1," : "0,") + (row.right ? "1," : "0,") +
+             number(error, "%.3f") + ",";
+    } else {
+      out += ",,,,,0.0000,0,0,,";
+    }
+    out += number(row.along, "%.3f") + "," + number(row.across, "%.3f") + "," + number(row.true_distance_m, "%.3f") +
+           "\n";
+  }
+  return out;
+}
+
+}  // namespace routegraph::evaluation

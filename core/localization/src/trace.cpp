@@ -6,15 +6,13 @@
 #include "routegraph/error.hpp"
 
 namespace routegraph::localization {
-namespace {
-// RFC 4180 quoting for ids that hold separators.
+
 std::string csv_field(const std::string& text) {
   if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
   std::string quoted = "\"";
   for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
   return quoted + "\"";
 }
-}  // namespace
 
 namespace {
 template <typename Localizer>
@@ -61,9 +59,18 @@ Trace localize_drive_by_shape(const model::Topology& topology, const drives::Dri
   return run_drive(localizer, options.confident, drive, every, progress);
 }
 
+Trace localize_drive_cross_checked(const model::Topology& topology, const drives::Drive& drive,
+                                   const CrossCheckOptions& options, std::size_t every,
+                                   const std::function<void(std::size_t)>& progress) {
+  if (drive.samples.empty()) throw ContractError("localize_drive: the drive has no samples");
+  CrossCheckLocalizer localizer(topology, options);
+  return run_drive(localizer, options.confident, drive, every, progress);
+}
+
 std::optional<Engine> parse_engine(const std::string& text) {
   if (text == "routeloc") return Engine::routeloc;
   if (text == "shape") return Engine::shape;
+  if (text == "crosscheck") return Engine::crosscheck;
   return std::nullopt;
 }
 

@@ -47,4 +47,15 @@ CornerAccuracy corner_accuracy(const model::Topology& topology, const Evaluation
 /// per confidence bin the share of right estimates against the bin's lower bound.
 std::string deviation_svg(const Evaluation& evaluation, const std::string& title, double mark_t);
 
+/// Every scored row as CSV, for looking at where a run went wrong (`routegraph check --rows`).
+/// Header `t,true_x,true_y,true_corridor_from,true_corridor_to,x,y,corridor_from,corridor_to,
+/// offset,confidence,localized,right,error_m,along_m,across_m,true_distance_m`: seconds; metres
+/// in the graph's local frame; corridors as their end nodes' ids (true corridor empty where the
+/// truth projects onto none; estimate columns empty while there is no estimate, the estimate's
+/// corridor given whatever its confidence); confidence in [0, 1]; localized and right 0 or 1
+/// (RowScore); error_m the plane distance from the estimate to the truth; along/across as
+/// RowScore; true metres driven since the first scored row. `trace` is the one `evaluation`
+/// scored.
+std::string rows_csv(const model::Topology& topology, const localization::Trace& trace, const Evaluation& evaluation);
+
 }  // namespace routegraph::evaluation

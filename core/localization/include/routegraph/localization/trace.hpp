@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "routegraph/drives/drive.hpp"
+#include "routegraph/localization/cross_check.hpp"
 #include "routegraph/localization/localizer.hpp"
 #include "routegraph/localization/shape_localizer.hpp"
 
@@ -42,9 +43,16 @@ Trace localize_drive(const model::Topology& topology, const drives::Drive& drive
 Trace localize_drive_by_shape(const model::Topology& topology, const drives::Drive& drive, const ShapeOptions& options,
                               std::size_t every = 1, const std::function<void(std::size_t)>& progress = {});
 
-/// Which engine `localize` and `check` run: RouteLoc's corner matching (the paper) or the
-/// path-shape particle filter. "routeloc" / "shape"; parse_engine: nullopt for other text.
-enum class Engine { routeloc, shape };
+/// The same with both engines, localized only where they agree (cross_check.hpp); `localized`
+/// is confidence >= options.confident. The trace's corners are the corner engine's.
+Trace localize_drive_cross_checked(const model::Topology& topology, const drives::Drive& drive,
+                                   const CrossCheckOptions& options, std::size_t every = 1,
+                                   const std::function<void(std::size_t)>& progress = {});
+
+/// Which engine `localize` and `check` run: RouteLoc's corner matching (the paper), the
+/// path-shape particle filter, or both checking each other. "routeloc" / "shape" / "crosscheck";
+/// parse_engine: nullopt for other text.
+enum class Engine { routeloc, shape, crosscheck };
 std::optional<Engine> parse_engine(const std::string& text);
 
 /// The trace as CSV: header `t,x,y,corridor_from,corridor_to,offset,confidence`; x, y in metres
@@ -52,5 +60,9 @@ std::optional<Engine> parse_engine(const std::string& text);
 /// (node ids of the directed corridor) and offset (metres along it) empty while not localized;
 /// confidence in [0, 1].
 std::string trace_csv(const model::Topology& topology, const Trace& trace);
+
+/// A CSV field as RFC 4180 wants it: as it is, or quoted (quotes doubled) when it holds a comma,
+/// a quote or a line break (node ids may).
+std::string csv_field(const std::string& text);
 
 }  // namespace routegraph::localization
