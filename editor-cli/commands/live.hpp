@@ -27,7 +27,7 @@ Json estimate_json(const model::Topology& topology, const localization::Estimate
 /// `--engine routeloc|shape` (default routeloc) for localize and check.
 void add_engine_option(CLI::App& sub, std::string& engine);
 
-/// Localizes `drive` with the named engine ("routeloc" or "shape"), `confident` its threshold.
+/// Localizes `drive` with the named engine ("crosscheck", "routeloc" or "shape"), `confident` its threshold.
 localization::Trace run_engine(const std::string& engine, double confident, const model::Topology& topology,
                                const drives::Drive& drive, std::size_t every,
                                const std::function<void(std::size_t)>& progress);

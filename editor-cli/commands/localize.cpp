@@ -25,7 +25,7 @@ struct LocalizeOptions {
   std::size_t every = 1;
   bool skip_bad_lines = false, stream = false;
   double confident = localization::LocalizerOptions{}.confident;
-  std::string engine = "routeloc";
+  std::string engine = "crosscheck";
 };
 
 std::string svg_of_trace(const model::Graph& graph, const localization::Trace& trace) {
@@ -60,6 +60,12 @@ int stream_with(Localizer& localizer, const LocalizeOptions& options, const mode
 }
 
 int run_stream(const LocalizeOptions& options, const model::Topology& topology) {
+  if (options.engine == "crosscheck") {
+    localization::CrossCheckOptions cross;
+    cross.confident = options.confident;
+    localization::CrossCheckLocalizer localizer(topology, cross);
+    return stream_with(localizer, options, topology);
+  }
   if (options.engine == "shape") {
     localization::ShapeOptions shape;
     shape.confident = options.confident;
@@ -142,14 +148,19 @@ void stream_drive(const std::string& drive, const drives::ReadOptions& options,
 
 void add_engine_option(CLI::App& sub, std::string& engine) {
   sub.add_option("--engine", engine,
-                 "routeloc: the paper's corner matching (default); shape: the path-shape particle filter "
-                 "(experimental, docs/localization.md)")
-      ->check(CLI::IsMember({"routeloc", "shape"}));
+                 "crosscheck (default): both engines, localized only where they agree; routeloc: the paper's "
+                 "corner matching alone; shape: the path-shape particle filter alone (docs/localization.md)")
+      ->check(CLI::IsMember({"routeloc", "shape", "crosscheck"}));
 }
 
 localization::Trace run_engine(const std::string& engine, double confident, const model::Topology& topology,
                                const drives::Drive& drive, std::size_t every,
                                const std::function<void(std::size_t)>& progress) {
+  if (engine == "crosscheck") {
+    localization::CrossCheckOptions cross;
+    cross.confident = confident;
+    return localization::localize_drive_cross_checked(topology, drive, cross, every, progress);
+  }
   if (engine == "shape") {
     localization::ShapeOptions shape;
     shape.confident = confident;

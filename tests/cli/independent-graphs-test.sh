@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # The visible rows of the independent-graph matrix (scripts/evaluate-independent.sh, issue 11)
-# on a few seeds: on graphs NOT made from the drive (the occupancy importer's graph of a map, a
-# graph authored over the map) the localizer is rarely confident while wrong: at most 10 % of the
-# samples in every run. That is the level reached on 2026-12-17 (measured 2.0-9.4 % on these
-# runs; on CSAIL 14-27 % before the "not explained" hypothesis), NOT yet the issue's 5 %: the test keeps it
-# from getting worse. On the trajectory graph (the baseline) the CSAIL seeds that met the
-# localization criterion before still meet it. Usage: independent-graphs-test.sh ROUTEGRAPH WORK
+# on a few seeds. With both engines checking each other (`--engine crosscheck`, the default of
+# `check`) the robot is confident but wrong on at most 5 % of the samples of every run, on every
+# graph origin: the occupancy importer's graph of a map, a graph authored over the map, and the
+# trajectory graph (measured 0-2.7 % on 2026-12-25; corner matching alone 2-12 %). With corner
+# matching alone (`--engine routeloc`) the CSAIL seeds on the trajectory graph (the baseline) still
+# meet the localization criterion, as before. Usage: independent-graphs-test.sh ROUTEGRAPH WORK
 set -euo pipefail
 export ROUTEGRAPH_BIN=$1
 work=$2
@@ -19,8 +19,10 @@ if ! /usr/bin/python3 -c "import numpy" 2>/dev/null; then
 fi
 rm -rf "$work"
 mkdir -p "$work"
-EVALUATE_BUILDINGS="csail intel" EVALUATE_MODELS=acceptance \
+EVALUATE_BUILDINGS="csail intel" EVALUATE_MODELS=acceptance EVALUATE_ENGINE=crosscheck \
   "$root/scripts/evaluate-independent.sh" "1 2" "$work" > "$work/table.md"
+EVALUATE_BUILDINGS=csail EVALUATE_MODELS=acceptance EVALUATE_ORIGINS=trajectory EVALUATE_ENGINE=routeloc \
+  "$root/scripts/evaluate-independent.sh" "1 2" "$work" | tail -n +3 >> "$work/table.md"
 cat "$work/table.md"
 /usr/bin/python3 - "$work/runs" <<'PY'
 import glob, json, os, sys
@@ -34,13 +36,13 @@ for path in sorted(glob.glob(os.path.join(runs, "*.json"))):
     name = os.path.basename(path)[:-5]
     r = json.load(open(path))
     seen += 1
-    if "-trajectory-" not in name and r["share_confident_wrong"] > 0.10:
-        failures.append("%s: confident but wrong %.1f %% of the samples (at most 10 %%)" % (name, 100 * r["share_confident_wrong"]))
-    if name.startswith("csail-trajectory-acceptance-") and not meets(r):
+    if name.endswith("-crosscheck") and r["share_confident_wrong"] > 0.05:
+        failures.append("%s: confident but wrong %.1f %% of the samples (at most 5 %%)" % (name, 100 * r["share_confident_wrong"]))
+    if name.startswith("csail-trajectory-acceptance-") and name.endswith("-routeloc") and not meets(r):
         failures.append("%s: the trajectory baseline no longer meets the localization criterion" % name)
     if "calibration" not in r or len(r["calibration"]["bins"]) != 10:
         failures.append("%s: no calibration table" % name)
-if seen < 10:
+if seen < 15:
     failures.append("only %d runs were made" % seen)
 for f in failures: print("FAIL:", f)
 sys.exit(1 if failures else 0)

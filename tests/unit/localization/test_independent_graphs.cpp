@@ -11,6 +11,8 @@
 #include <numbers>
 #include <random>
 
+#include "routegraph/error.hpp"
+#include "routegraph/localization/cross_check.hpp"
 #include "routegraph/localization/localizer.hpp"
 #include "routegraph/localization/shape_localizer.hpp"
 #include "routegraph/localization/view.hpp"
@@ -379,6 +381,104 @@ TEST(ShapeEngine, DISABLED_IsNotConfidentOnAGraphOfAnotherBuilding) {
   const model::Topology campus(curving_campus()), office(floor_plan());
   for (std::uint64_t seed : {1, 2}) {
     const Result r = localize_by_shape(office, outdoor_drive(campus, seed), seed);
+    EXPECT_LE(r.confident_wrong, 0.05) << "seed " << seed;
+  }
+}
+
+// Both engines checking each other (cross_check.hpp): confident only where they agree.
+namespace {
+Result localize_cross_checked(const model::Topology& graph, const simulation::SimulatedDrive& sim, std::uint64_t seed) {
+  localization::CrossCheckOptions options;
+  options.shape.seed = seed;
+  return localize_with<localization::CrossCheckLocalizer>(graph, sim, options);
+}
+
+localization::Estimate estimate_at(double x, double y, double confidence, model::DirectedIndex corridor) {
+  localization::Estimate e;
+  e.corridor = corridor;
+  e.position = model::Vec2(x, y);
+  e.confidence = confidence;
+  return e;
+}
+}  // namespace
+
+TEST(CrossCheck, AgreeingEnginesGiveTheMoreConfidentEstimate) {
+  const auto r = localization::cross_check(estimate_at(10, 0, 0.6, 1), estimate_at(12, 1, 0.8, 2), 3.0);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->corridor, 2u);
+  EXPECT_DOUBLE_EQ(r->confidence, 0.8);
+  const auto tie = localization::cross_check(estimate_at(10, 0, 0.7, 1), estimate_at(10, 2, 0.7, 2), 3.0);
+  EXPECT_EQ(tie->corridor, 1u);  // the corner engine's on a tie
+}
+
+TEST(CrossCheck, DisagreeingOrMissingEnginesAreNeverConfident) {
+  // Both sure, at places 10 m apart: at most one is right.
+  const auto both = localization::cross_check(estimate_at(0, 0, 0.9, 1), estimate_at(10, 0, 0.8, 2), 3.0);
+  ASSERT_TRUE(both);
+  EXPECT_EQ(both->corridor, 1u);
+  EXPECT_NEAR(both->confidence, 0.1, 1e-12);
+  // One sure, the other unsure elsewhere: not confirmed.
+  const auto one = localization::cross_check(estimate_at(0, 0, 0.95, 1), estimate_at(4, 0, 0.2, 2), 3.0);
+  EXPECT_NEAR(one->confidence, 0.05, 1e-12);
+  // Only one engine has an estimate yet.
+  const auto alone = localization::cross_check(std::nullopt, estimate_at(0, 0, 0.99, 2), 3.0);
+  ASSERT_TRUE(alone);
+  EXPECT_EQ(alone->corridor, 2u);
+  EXPECT_DOUBLE_EQ(alone->confidence, 0.0);
+  EXPECT_FALSE(localization::cross_check(std::nullopt, std::nullopt, 3.0));
+  for (double a : {0.0, 0.3, 0.5, 0.7, 1.0})
+    for (double b : {0.0, 0.3, 0.5, 0.7, 1.0})
+      EXPECT_LE(localization::cross_check(estimate_at(0, 0, a, 1), estimate_at(5, 0, b, 2), 3.0)->confidence, 0.5);
+}
+
+TEST(CrossCheck, RejectsAnAgreementRadiusThatIsNotPositive) {
+  const model::Topology topology(floor_plan());
+  localization::CrossCheckOptions options;
+  options.agree_m = 0.0;
+  EXPECT_THROW(localization::CrossCheckLocalizer(topology, options), ContractError);
+}
+
+// The hazards that each engine alone handles: door spurs (the view and the shape filter), knots.
+TEST(CrossCheck, DoorSpursEveryThreeMetres) {
+  const model::Graph clean = floor_plan();
+  const model::Topology truth(clean), user(with_door_spurs(clean, 3.0, 1.5));
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const Result r = localize_cross_checked(user, drive_on(truth, 600.0, seed), seed);
+    EXPECT_GE(r.localized_at_m, 0.0) << "seed " << seed;
+    EXPECT_LE(r.localized_at_m, r.driven_m / 2) << "seed " << seed;
+    EXPECT_GE(r.right_after, 0.9) << "seed " << seed;
+    EXPECT_LE(r.confident_wrong, 0.05) << "seed " << seed;
+  }
+}
+
+TEST(CrossCheck, JunctionKnotsOfShortCorridors) {
+  const model::Graph clean = floor_plan();
+  const model::Topology truth(clean), user(with_knots(clean));
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const Result r = localize_cross_checked(user, drive_on(truth, 600.0, seed), seed);
+    EXPECT_GE(r.localized_at_m, 0.0) << "seed " << seed;
+    EXPECT_GE(r.right_after, 0.9) << "seed " << seed;
+    EXPECT_LE(r.confident_wrong, 0.05) << "seed " << seed;
+  }
+}
+
+// What neither engine alone manages (ShapeEngine.DISABLED_IsNotConfidentOnAGraphOfAnotherBuilding):
+// a drive of another building. The engines' look-alike stretches are not the same ones.
+TEST(CrossCheck, IsNotConfidentOnAGraphOfAnotherBuilding) {
+  const model::Topology campus(curving_campus()), office(floor_plan());
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const Result r = localize_cross_checked(office, outdoor_drive(campus, seed), seed);
+    EXPECT_LE(r.confident_wrong, 0.05) << "seed " << seed;
+  }
+}
+
+// The gently curving outdoor path: the shape filter localizes there, corner matching does not
+// (IndependentGraphs.DISABLED_AGentlyCurvingOutdoorPathWithOneSidedReturns); checked, never
+// confident but wrong.
+TEST(CrossCheck, AGentlyCurvingOutdoorPathIsNeverConfidentlyWrong) {
+  const model::Topology topology(curving_campus());
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const Result r = localize_cross_checked(topology, outdoor_drive(topology, seed), seed);
     EXPECT_LE(r.confident_wrong, 0.05) << "seed " << seed;
   }
 }

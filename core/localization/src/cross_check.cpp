@@ -1,0 +1,72 @@
+// CrossCheckLocalizer (cross_check.hpp): the corner engine and the path-shape engine side by
+// side, localized only where they agree.
+#include "routegraph/localization/cross_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "routegraph/error.hpp"
+
+namespace routegraph::localization {
+namespace {
+
+// Which estimate cross_check() reports: the corner engine's unless the shape engine's is more
+// confident (or the corner engine has none).
+bool reports_corners(const std::optional<Estimate>& by_corners, const std::optional<Estimate>& by_shape) {
+  return by_corners && (!by_shape || by_corners->confidence >= by_shape->confidence);
+}
+
+}  // namespace
+
+std::optional<Estimate> cross_check(const std::optional<Estimate>& by_corners, const std::optional<Estimate>& by_shape,
+                                    double agree_m) {
+  if (!by_corners && !by_shape) return std::nullopt;
+  const double corners = by_corners ? by_corners->confidence : 0.0;
+  const double shape = by_shape ? by_shape->confidence : 0.0;
+  Estimate best = reports_corners(by_corners, by_shape) ? *by_corners : *by_shape;
+  const bool agree = by_corners && by_shape && (by_corners->position - by_shape->position).norm() <= agree_m;
+  best.confidence = agree ? std::max(corners, shape) : std::min({corners, shape, 1.0 - std::max(corners, shape)});
+  return best;
+}
+
+CrossCheckLocalizer::CrossCheckLocalizer(const model::Topology& topology, const CrossCheckOptions& options)
+    : options_(options), corners_(topology, options.corners), shape_(topology, options.shape, options.corners.generalizer) {
+  if (!(options_.agree_m > 0.0) || !std::isfinite(options_.agree_m))
+    throw ContractError("cross-check localizer: agree_m must be positive and finite");
+  if (!(options_.confident >= 0.0 && options_.confident <= 1.0))
+    throw ContractError("cross-check localizer: confident must be in [0, 1]");
+}
+
+void CrossCheckLocalizer::add(const drives::Sample& sample) {
+  corners_.add(sample);
+  shape_.add(sample);
+}
+
+std::optional<Estimate> CrossCheckLocalizer::estimate() const {
+  return cross_check(corners_.estimate(), shape_.estimate(), options_.agree_m);
+}
+
+std::vector<Estimate> CrossCheckLocalizer::alternatives(std::size_t k) const {
+  std::vector<Estimate> result;
+  if (k == 0) return result;
+  const auto by_corners = corners_.estimate();
+  const auto by_shape = shape_.estimate();
+  const auto best = cross_check(by_corners, by_shape, options_.agree_m);
+  if (!best) return result;
+  result.push_back(*best);
+  // The engine not reported, where it points elsewhere: a place the robot may be at instead.
+  const auto& other = reports_corners(by_corners, by_shape) ? by_shape : by_corners;
+  if (k > 1 && other && (other->position - best->position).norm() > options_.agree_m) {
+    Estimate alternative = *other;
+    alternative.confidence = std::min(other->confidence, 1.0 - std::max(best->confidence, other->confidence));
+    result.push_back(alternative);
+  }
+  return result;
+}
+
+void CrossCheckLocalizer::reset() {
+  corners_.reset();
+  shape_.reset();
+}
+
+}  // namespace routegraph::localization
