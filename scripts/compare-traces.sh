@@ -8,10 +8,13 @@
 #   MATRIX_WORKDIR: the WORKDIR of scripts/evaluate-independent.sh, whose graphs/ holds the map
 #   graphs (BUILDING-map.rgx) and the campus trajectory graph; the authored and trajectory graphs
 #   come from graphs/. OUT_DIR (default a temporary folder) keeps drives and traces.
+#   COMPARE_ENGINE (routeloc): the `--engine` both builds run (`check` and `localize` default to
+#   crosscheck since 2026-12-25; binaries before the path-shape engine know no --engine: set it
+#   empty for those).
 # Exit status: 0 every trace identical, 1 some differ (named on stdout), 2 usage.
 set -euo pipefail
 if [[ $# -lt 3 ]]; then
-  sed -n '2,12p' "$0" >&2
+  sed -n '2,15p' "$0" >&2
   exit 2
 fi
 cd "$(dirname "$0")/.."
@@ -19,13 +22,15 @@ old=$1 new=$2 matrix=$3
 out=${4:-$(mktemp -d)}
 mkdir -p "$out"
 data=${ROUTEGRAPH_SHARED_DATA:-../shared/data}/drives
+engine=${COMPARE_ENGINE-routeloc}
+engine=${engine:+--engine $engine}
 status=0
 compare() {  # name graph drive
   local name=$1 graph=$2 drive=$3 tag cpu=()
   for tag in old new; do
     local rg=$old
     [[ $tag == new ]] && rg=$new
-    cpu+=("$( { /usr/bin/time -f "%U" "$rg" -q localize "$graph" "$drive" -o "$out/$name.$tag.csv" >/dev/null; } 2>&1 | tail -1)")
+    cpu+=("$( { /usr/bin/time -f "%U" "$rg" -q localize "$graph" "$drive" -o "$out/$name.$tag.csv" $engine >/dev/null; } 2>&1 | tail -1)")
   done
   if cmp -s "$out/$name.old.csv" "$out/$name.new.csv"; then
     echo "identical  $name  old ${cpu[0]} s  new ${cpu[1]} s  ($(wc -l < "$out/$name.new.csv") rows)"

@@ -3,12 +3,14 @@
 # docs/evaluation.md. Usage: scripts/evaluate-buildings.sh [SEEDS] [DEGRADE OPTIONS]
 # (default "1 2 3"; e.g. "1 2 3 4 5" "--turn-noise 0.5").
 # Needs a built build/editor-cli/routegraph and ../shared/data beside the checkout.
+# EVALUATE_ENGINE (routeloc: the corner matching these tables were made with; crosscheck, shape).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rg=${ROUTEGRAPH_BIN:-build/editor-cli/routegraph}
 data=${ROUTEGRAPH_SHARED_DATA:-../shared/data}/drives
 seeds=${1:-1 2 3}
 degrade_options=${2:-}
+engine=${EVALUATE_ENGINE:-routeloc}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -37,12 +39,12 @@ for building in csail intel aces freiburg-101; do
   [ -f "$log" ] || { echo "| $building | (log missing) | | | | | | | | | |"; continue; }
   for seed in $seeds; do
     "$rg" -q degrade "$log" --seed "$seed" $degrade_options -o "$work/drive.log"
-    "$rg" -q check "graphs/$building.rgx" "$work/drive.log" --truth "$log" --json "$work/r.json" || true
+    "$rg" -q check "graphs/$building.rgx" "$work/drive.log" --truth "$log" --engine "$engine" --json "$work/r.json" || true
     row "$building" "corrected log + degrade" "$seed" "$work/r.json"
   done
 done
 if [ -f "$data/mit-csail.clf" ]; then
-  "$rg" -q check graphs/csail.rgx "$data/mit-csail.clf" --truth "$data/csail-corrected.log.gz" --pair scans \
+  "$rg" -q check graphs/csail.rgx "$data/mit-csail.clf" --truth "$data/csail-corrected.log.gz" --pair scans --engine "$engine" \
         --json "$work/r.json" || true
   row csail "raw mit-csail.clf" "-" "$work/r.json"
 fi
@@ -50,7 +52,7 @@ for graph in campus office-floor; do
   for seed in $seeds; do
     metres=$([ "$graph" = campus ] && echo 1500 || echo 600)
     "$rg" -q simulate "graphs/$graph.rgx" --random-walk "$metres" --seed "$seed" -o "$work/sim.log" --truth "$work/truth.csv"
-    "$rg" -q check "graphs/$graph.rgx" "$work/sim.log" --truth "$work/truth.csv" --json "$work/r.json" || true
+    "$rg" -q check "graphs/$graph.rgx" "$work/sim.log" --truth "$work/truth.csv" --engine "$engine" --json "$work/r.json" || true
     row "$graph (graphs/)" "simulated random walk" "$seed" "$work/r.json"
   done
 done
