@@ -1,5 +1,5 @@
 // routegraph assist GRAPH DRIVE|- --to NODE [--json] [--stream] [--avoid ID,...] [--min-width M]
-//                   [--turn-penalty M] [--announce M] [--confident C]
+//                   [--turn-penalty M] [--announce M] [--confident C] [--engine E]
 // The route assistant replayed over a drive (or fed live with --stream): instructions at
 // decision points once the localizer is confident, wrong turns noticed, routes planned again.
 #include <cmath>
@@ -20,6 +20,9 @@ struct AssistCommandOptions {
   double announce = routing::AssistOptions{}.announce_m;
   double confident = localization::LocalizerOptions{}.confident;
   bool json = false, stream = false, skip_bad_lines = false;
+  // Corner matching: on the simulated campus detour the cross-checked estimate (which reports
+  // the shape filter's corridor where it is the more confident) announced 3 wrong turns for 1.
+  std::string engine = "routeloc";
 };
 
 const char* kind_name(routing::EventKind kind) {
@@ -76,9 +79,7 @@ int run_assist(const AssistCommandOptions& options, const Context&) {
   assist_options.confident = options.confident;
   assist_options.announce_m = options.announce;
   routing::RouteAssistant assistant(planner, goal.node, assist_options);
-  localization::LocalizerOptions localizer_options;
-  localizer_options.confident = options.confident;
-  localization::RouteLocalizer localizer(topology, localizer_options);
+  LiveLocalizer localizer(options.engine, options.confident, topology);
 
   Json events = Json::array();
   double odometer = 0.0;
@@ -144,6 +145,7 @@ Registration register_assist(CLI::App& app, const Context& context) {
         sub.add_option("--confident", o.confident, "confidence from which the estimate is used (0..1, default 0.5)")
             ->check(CLI::Range(0.0, 1.0));
         sub.add_flag("--skip-bad-lines", o.skip_bad_lines, "skip malformed drive lines instead of failing");
+        add_engine_option(sub, o.engine);
       },
       run_assist);
 }

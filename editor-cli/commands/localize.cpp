@@ -39,8 +39,8 @@ std::string svg_of_trace(const model::Graph& graph, const localization::Trace& t
 // To `per` parts of a unit (1000: millimetres for metres), so that JSON lines print short numbers.
 double rounded(double value, double per) { return std::round(value * per) / per; }
 
-template <typename Localizer>
-int stream_with(Localizer& localizer, const LocalizeOptions& options, const model::Topology& topology) {
+int run_stream(const LocalizeOptions& options, const model::Topology& topology) {
+  LiveLocalizer localizer(options.engine, options.confident, topology);
   drives::ReadOptions read;
   read.skip_bad_lines = options.skip_bad_lines;
   std::string last;
@@ -57,25 +57,6 @@ int stream_with(Localizer& localizer, const LocalizeOptions& options, const mode
     print_json_line(line);
   });
   return kExitOk;
-}
-
-int run_stream(const LocalizeOptions& options, const model::Topology& topology) {
-  if (options.engine == "crosscheck") {
-    localization::CrossCheckOptions cross;
-    cross.confident = options.confident;
-    localization::CrossCheckLocalizer localizer(topology, cross);
-    return stream_with(localizer, options, topology);
-  }
-  if (options.engine == "shape") {
-    localization::ShapeOptions shape;
-    shape.confident = options.confident;
-    localization::ShapeLocalizer localizer(topology, shape);
-    return stream_with(localizer, options, topology);
-  }
-  localization::LocalizerOptions localizer_options;
-  localizer_options.confident = options.confident;
-  localization::RouteLocalizer localizer(topology, localizer_options);
-  return stream_with(localizer, options, topology);
 }
 
 int run_localize(const LocalizeOptions& options, const Context& context) {
@@ -148,9 +129,37 @@ void stream_drive(const std::string& drive, const drives::ReadOptions& options,
 
 void add_engine_option(CLI::App& sub, std::string& engine) {
   sub.add_option("--engine", engine,
-                 "crosscheck (default): both engines, localized only where they agree; routeloc: the paper's "
-                 "corner matching alone; shape: the path-shape particle filter alone (docs/localization.md)")
+                 "crosscheck: both engines, localized only where they agree; routeloc: the paper's corner "
+                 "matching; shape: the path-shape particle filter (docs/localization.md); default " + engine)
       ->check(CLI::IsMember({"routeloc", "shape", "crosscheck"}));
+}
+
+LiveLocalizer::LiveLocalizer(const std::string& engine, double confident, const model::Topology& topology) {
+  if (engine == "routeloc") {
+    localization::LocalizerOptions options;
+    options.confident = confident;
+    engine_ = std::make_unique<localization::RouteLocalizer>(topology, options);
+  } else if (engine == "shape") {
+    localization::ShapeOptions options;
+    options.confident = confident;
+    engine_ = std::make_unique<localization::ShapeLocalizer>(topology, options);
+  } else {
+    localization::CrossCheckOptions options;
+    options.confident = confident;
+    engine_ = std::make_unique<localization::CrossCheckLocalizer>(topology, options);
+  }
+}
+
+void LiveLocalizer::add(const drives::Sample& sample) {
+  std::visit([&](auto& engine) { engine->add(sample); }, engine_);
+}
+
+std::optional<localization::Estimate> LiveLocalizer::estimate() const {
+  return std::visit([](const auto& engine) { return engine->estimate(); }, engine_);
+}
+
+std::vector<localization::Estimate> LiveLocalizer::alternatives(std::size_t k) const {
+  return std::visit([&](const auto& engine) { return engine->alternatives(k); }, engine_);
 }
 
 localization::Trace run_engine(const std::string& engine, double confident, const model::Topology& topology,
