@@ -219,6 +219,9 @@ void closure(const Context& c, int q, std::vector<Hypothesis>& out) {
   const ChainFit fit = chain_fit(h, chain);
   const double measured = c.on_chain(h, chain);
   double factor = c.position_fit(q) * c.direction_fit(h.start, target) * passing_factor(h, passed, o);
+  // Beyond closure_radius_m, one place of the many within the tolerance is less likely to be
+  // this one the wider the tolerance is.
+  factor *= std::min(1.0, o.closure_radius_m / c.radius);
   // A dead end is only revisited by turning around there.
   if (h.places[q].dead_end && std::fabs(c.corner.angle_deg) < o.uturn_deg) factor *= o.localizer.phantom_factor;
   if (chain.size() < 2) {
@@ -259,7 +262,12 @@ void new_place(const Context& c, const std::vector<std::pair<double, int>>& near
   const Hypothesis& h = c.h;
   const IntegratorOptions& o = c.o;
   double factor = o.new_place_factor;
-  for (const auto& [fit, q] : near) factor *= 1.0 - fit;  // a place where one is known already
+  // A place where one is known already is unlikely, but only as far as the position is known:
+  // within crowding_radius_m (after a long unknown stretch, every place within the wide
+  // tolerance would otherwise make a new place look impossible and force a closure).
+  const double crowding = std::min(c.radius, o.crowding_radius_m);
+  for (const auto& [fit, q] : near)
+    factor *= 1.0 - localization::Sigmoid{1.0, o.position_slope}((h.places[q].pos - c.p).norm() / crowding);
   Hypothesis n = h;
   const int id = static_cast<int>(n.places.size());
   n.places.push_back({c.p, 1.0, {}, std::fabs(c.corner.angle_deg) >= o.uturn_deg});

@@ -37,7 +37,8 @@ namespace {
 void check_options(const IntegratorOptions& o) {
   const bool ok = o.new_place_factor > 0 && o.new_place_factor <= 1 && o.new_corridor_factor > 0 &&
                   o.new_corridor_factor <= 1 && o.min_radius_m > 0 && o.drift_per_m >= 0 && o.position_slope > 0 &&
-                  o.lateral_m > 0 && o.max_hypotheses >= 1 && o.uturn_deg > 90 && o.uturn_deg <= 180 &&
+                  o.lateral_m > 0 && o.crowding_radius_m > 0 && o.closure_radius_m > 0 && o.max_hypotheses >= 1 &&
+                  o.uturn_deg > 90 && o.uturn_deg <= 180 &&
                   o.at_place_m >= 0 && o.sequence_segments <= 7 && o.min_sequence_segments >= 1 &&
                   o.sequence_min_fit > 0 && o.sequence_min_fit <= 1 && o.sequence_margin >= 1 && o.sequence_gate > 0;
   if (!ok) throw ContractError("integrator options out of range");

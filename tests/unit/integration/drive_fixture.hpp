@@ -17,15 +17,17 @@ struct DriveOptions {
 };
 
 /// Samples along the polyline `waypoints` (metres); the odometry starts at waypoints[0] with the
-/// true heading and integrates the true motion with the heading drift.
+/// true heading and integrates the true motion with the heading drift. `truth`, if given,
+/// receives the true position of every sample.
 inline std::vector<drives::Sample> drive_through(const std::vector<model::Vec2>& waypoints,
-                                                 const DriveOptions& o = {}) {
+                                                 const DriveOptions& o = {},
+                                                 std::vector<model::Vec2>* truth = nullptr) {
   std::vector<drives::Sample> out;
   double t = 0.0, x = waypoints.front().x(), y = waypoints.front().y();
   double drift = 0.0;
   model::Vec2 previous = waypoints.front();
-  auto emit = [&](const model::Vec2& truth) {
-    const model::Vec2 d = truth - previous;
+  auto emit = [&](const model::Vec2& position) {
+    const model::Vec2 d = position - previous;
     const double step = d.norm();
     if (step > 0) {
       drift += o.drift_deg_per_m * step * M_PI / 180.0;
@@ -33,9 +35,10 @@ inline std::vector<drives::Sample> drive_through(const std::vector<model::Vec2>&
       x += step * std::cos(heading);
       y += step * std::sin(heading);
     }
-    previous = truth;
+    previous = position;
     const double theta = step > 0 ? std::atan2(d.y(), d.x()) + drift : (out.empty() ? 0.0 : out.back().theta);
     out.push_back({t, x, y, theta, o.half_width_m, o.half_width_m});
+    if (truth) truth->push_back(position);
     t += step / o.speed_mps;
   };
   emit(waypoints.front());

@@ -193,6 +193,30 @@ TEST(Integrator, WrongClosureIsUndoneByLaterEvidence) {
   EXPECT_GT(score.closed_returns, score.real_returns / 2);
 }
 
+TEST(Integrator, WideToleranceDoesNotForceAClosureOntoANearbyPlace) {
+  // Two laps of the square (closures at B, C, D), then a 460 m excursion through unknown
+  // corridors (position tolerance then 55 m) that comes back west along y = 20 and turns north
+  // at X = (40, 20), 20 m short of the known C = (20, 20). Every known place lies within the
+  // tolerance; the segment's direction fits C, its length (40 m, 60 m to C) only so-so. X is a
+  // new place: with crowding and closure counted over the whole tolerance (the behaviour before
+  // crowding_radius_m / closure_radius_m), the known places make a new place look impossible
+  // and X is closed onto C.
+  std::vector<Vec2> path = laps(kSquare, 2);
+  path.insert(path.end(), {{0, -50}, {120, -50}, {120, 80}, {80, 80}, {80, 20}, {40, 20}, {40, 60}, {-10, 60}});
+  std::vector<Vec2> truth;
+  const auto samples = drive_through(path, {}, &truth);
+  integration::IntegratorOptions whole_tolerance;
+  whole_tolerance.crowding_radius_m = 1e9;
+  whole_tolerance.closure_radius_m = 1e9;
+  Integrator with, without(whole_tolerance);
+  run(with, samples);
+  run(without, samples);
+  const auto scored = integration::score(with.graph(), with.trace(), truth);
+  EXPECT_EQ(scored.wrong_closures, 0u);
+  expect_places_at(with.graph(), {{20, 0}, {20, 20}, {0, 20}, {40, 20}, {40, 60}, {80, 20}}, 3.0);
+  EXPECT_GE(integration::score(without.graph(), without.trace(), truth).wrong_closures, 1u);
+}
+
 TEST(Integrator, RejectsAGeoReferencedSeed) {
   model::Graph seed;
   seed.name = "campus";
@@ -203,6 +227,9 @@ TEST(Integrator, RejectsAGeoReferencedSeed) {
 TEST(Integrator, RejectsOptionsOutOfRange) {
   integration::IntegratorOptions o;
   o.new_place_factor = 0.0;
+  EXPECT_THROW(Integrator{o}, ContractError);
+  o = {};
+  o.crowding_radius_m = 0.0;
   EXPECT_THROW(Integrator{o}, ContractError);
 }
 

@@ -47,6 +47,16 @@ struct IntegratorOptions {
   double drift_per_m = 0.12;
   /// Shape of the position fit: Sigmoid{1, position_slope} of distance / radius.
   double position_slope = 0.2;
+  /// Metres: how far the position counts beyond the tolerance's minimum. A new place is made
+  /// unlikely by the known places within min(tolerance, crowding_radius_m) of it (not within the
+  /// whole tolerance), and a single-corner closure at a tolerance r above closure_radius_m is
+  /// weighed by closure_radius_m / r. After a long unknown stretch the tolerance is 20-70 m and
+  /// holds several places; the odometry's heading is then 15-50 deg off (simulated campus), and
+  /// the wide tolerance alone no longer says the robot is at one of them. 6 and 12 m: on the
+  /// simulated campus drives (seeds 4-11) 61 wrong and 77 missed closures instead of 83 and 98
+  /// (infinity, the behaviour before); docs/evaluation.md.
+  double crowding_radius_m = 6.0;
+  double closure_radius_m = 12.0;
   /// Metres: a known place this close to a straight segment (between its ends) was passed
   /// without a corner (a missed junction, costing LocalizerOptions::missed_junction_factor).
   double lateral_m = 2.0;
