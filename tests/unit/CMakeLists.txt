@@ -24,4 +24,6 @@ rg_module_tests(evaluation routegraph::evaluation routegraph::simulation routegr
 foreach(module polylines osm geojson svg indoorgml occupancy walls trajectory registry)
   rg_module_tests(importers_${module} routegraph::importers_${module} routegraph::io routegraph::validation)
 endforeach()
+# The builder's internal working form (importers/polylines/src/internal.hpp) is tested too.
+target_include_directories(test_importers_polylines PRIVATE ${PROJECT_SOURCE_DIR}/importers/polylines/src)
 rg_module_tests(routing routegraph::routing routegraph::io routegraph::simulation routegraph::localization)

@@ -1,12 +1,8 @@
 // build_graph: checks the options, cleans the lines, nodes them and makes the straight corridors
-// (internal.hpp), runs the clean-up stages of stages.hpp on them and writes the model::Graph and
-// the BuildReport.
+// (internal.hpp), runs the clean-up stages of stages.hpp on them (as a StagedGraph) and writes
+// the model::Graph and the BuildReport.
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <numeric>
-#include <unordered_map>
-#include <unordered_set>
 
 #include "internal.hpp"
 #include "routegraph/error.hpp"
@@ -58,17 +54,6 @@ std::string clean_line(const SourceLine& line, CleanLine& clean) {
   return {};
 }
 
-// The clean index of every line a corridor of the staged graph came from (its provenance
-// holds them as text until write_graph).
-template <class Visit>
-void for_each_line(const model::Corridor& corridor, Visit&& visit) {
-  for (const std::string& text : corridor.provenance) {
-    std::uint32_t line = 0;
-    std::from_chars(text.data(), text.data() + text.size(), line);
-    visit(line);
-  }
-}
-
 // Which lines still contribute to a corridor; lines that stop contributing during a stage get
 // that stage's reason in the report.
 class LineTracker {
@@ -83,117 +68,18 @@ class LineTracker {
         for (std::uint32_t l : c.lines) now[l] = 1;
     update(std::move(now), lines, input, reason);
   }
-  void after(const model::Graph& graph, const std::vector<CleanLine>& lines, const std::vector<SourceLine>& input,
-             const char* reason) {
-    std::vector<char> now(present_.size(), 0);
-    for (const model::Corridor& c : graph.corridors) for_each_line(c, [&](std::uint32_t l) { now[l] = 1; });
-    update(std::move(now), lines, input, reason);
-  }
   std::size_t present() const { return static_cast<std::size_t>(std::count(present_.begin(), present_.end(), 1)); }
-
- private:
   void update(std::vector<char> now, const std::vector<CleanLine>& lines, const std::vector<SourceLine>& input,
               const char* reason) {
     for (std::size_t l = 0; l < present_.size(); ++l)
       if (present_[l] && !now[l]) report_.dropped.push_back({input[lines[l].input].id, reason});
     present_ = std::move(now);
   }
+
+ private:
   std::vector<char> present_;
   BuildReport& report_;
 };
-
-// The straight corridors as a model::Graph for the clean-up stages: nodes "n1", ... in
-// first-seen order, corridors stored in a direction they may be driven in, their original line
-// points as geometry, their clean line indices as provenance; the corners (bends) by id.
-model::Graph staged_graph(const WorkGraph& work, const detail::StringTable& strings, std::unordered_set<std::string>& corners) {
-  std::vector<char> used(work.nodes.size(), 0);
-  for (const auto& c : work.corridors)
-    if (c.alive) used[c.from] = used[c.to] = 1;
-  std::vector<std::uint32_t> order;
-  for (std::uint32_t n = 0; n < work.nodes.size(); ++n)
-    if (used[n]) order.push_back(n);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::uint32_t a, std::uint32_t b) { return work.nodes[a].rank < work.nodes[b].rank; });
-  model::Graph graph;
-  std::vector<std::string> node_id(work.nodes.size());
-  for (std::uint32_t n : order) {
-    const detail::WorkNode& node = work.nodes[n];
-    model::Node out;
-    out.id = node_id[n] = "n" + std::to_string(graph.nodes.size() + 1);
-    out.position = node.position;
-    if (node.level) out.level = strings.text(node.level);
-    if (node.bend) corners.insert(out.id);
-    graph.nodes.push_back(std::move(out));
-  }
-  for (const auto& c : work.corridors) {
-    if (!c.alive) continue;
-    model::Corridor out;
-    out.id = "c" + std::to_string(graph.corridors.size() + 1);
-    const bool reverse = !c.attributes.forward;  // one-way against the drawing: stored driven from -> to
-    out.from = node_id[reverse ? c.to : c.from];
-    out.to = node_id[reverse ? c.from : c.to];
-    out.oneway = !(c.attributes.forward && c.attributes.backward);
-    out.width = c.attributes.width;
-    if (c.attributes.name) out.name = strings.text(c.attributes.name);
-    for (std::uint32_t l : c.lines) out.provenance.push_back(std::to_string(l));
-    if (!c.shape.empty()) out.geometry = detail::polyline_of(work, c, reverse);
-    graph.corridors.push_back(std::move(out));
-  }
-  return graph;
-}
-
-// What the stages cannot read from the staged graph: each corridor's level (that of its first
-// line with one: the chains' rule) and OSM layer (that of its last line), the corners.
-StageHints staged_hints(const std::vector<CleanLine>& lines, const detail::StringTable& strings,
-                        const std::unordered_set<std::string>& corners) {
-  StageHints hints;
-  hints.plane = [&lines, &strings](const model::Corridor& corridor) {
-    std::uint32_t first_level = 0xffffffffu, last = 0;
-    for_each_line(corridor, [&](std::uint32_t l) {
-      if (lines[l].level && l < first_level) first_level = l;
-      last = std::max(last, l);
-    });
-    StageHints::Plane plane;
-    if (first_level != 0xffffffffu) plane.level = strings.text(lines[first_level].level);
-    plane.layer = lines[last].layer;
-    return plane;
-  };
-  hints.corner = [&corners](const model::Node& node) { return corners.count(node.id) > 0; };
-  return hints;
-}
-
-// The output: nodes "n1", ... and corridors "c1", ... in the staged graph's order, straight,
-// positions on the 1 mm grid, provenance the lines' ids in input order.
-model::Graph write_graph(const model::Graph& staged, const std::vector<CleanLine>& lines, const std::vector<SourceLine>& input,
-                         const BuildOptions& options) {
-  model::Graph graph;
-  std::unordered_map<std::string, std::string> node_id;
-  for (const model::Node& node : staged.nodes) {
-    model::Node out;
-    out.id = node_id[node.id] = "n" + std::to_string(graph.nodes.size() + 1);
-    out.position = {std::round(node.position.x() * 1000.0) / 1000.0, std::round(node.position.y() * 1000.0) / 1000.0};
-    out.level = node.level;
-    graph.nodes.push_back(std::move(out));
-  }
-  for (const model::Corridor& c : staged.corridors) {
-    model::Corridor out;
-    out.id = "c" + std::to_string(graph.corridors.size() + 1);
-    out.from = node_id.at(c.from);
-    out.to = node_id.at(c.to);
-    out.oneway = c.oneway;
-    out.width = c.width ? c.width : options.default_width_m;
-    out.name = c.name;
-    std::vector<std::uint32_t> used;
-    for_each_line(c, [&](std::uint32_t l) { used.push_back(l); });
-    std::sort(used.begin(), used.end());
-    for (std::uint32_t l : used) {
-      const std::string& id = input[lines[l].input].id;
-      if (std::find(out.provenance.begin(), out.provenance.end(), id) == out.provenance.end()) out.provenance.push_back(id);
-    }
-    graph.corridors.push_back(std::move(out));
-  }
-  return graph;
-}
 
 // The reason a line stops contributing in a clean-up stage, or nullptr if none can.
 const char* reason_of(const std::string& stage) {
@@ -231,18 +117,17 @@ BuildResult build_graph(const std::vector<SourceLine>& lines, const BuildOptions
   r.crossings = noded.crossings;
   r.snapped_ends = noded.snapped_ends;
   bool crossings_left = false;
-  const WorkGraph work = detail::build_corridors(clean, noded, options, r.bends, crossings_left);
+  WorkGraph work = detail::build_corridors(clean, noded, options, r.bends, crossings_left);
   LineTracker tracker(clean.size(), r);
   tracker.after(work, clean, lines, "collapsed to a point by snapping");
 
   // The clean-up: cleanup_pipeline's stages (stages.hpp), with node_crossings after
-  // consolidation if a snapped end left corridors crossing.
-  std::unordered_set<std::string> corners;
-  model::Graph graph = staged_graph(work, strings, corners);
+  // consolidation if a snapped end left corridors crossing, run on one working graph.
+  detail::StagedGraph staged(std::move(work), clean);
   detail::CleanupCounts counts;
-  for (const Stage& stage : detail::cleanup_stages(options, staged_hints(clean, strings, corners), crossings_left, &counts)) {
-    graph = stage.run(graph);
-    if (const char* reason = reason_of(stage.name)) tracker.after(graph, clean, lines, reason);
+  for (const detail::PassStage& stage : detail::cleanup_pass_stages(options, crossings_left, &counts)) {
+    stage.run(staged);
+    if (const char* reason = reason_of(stage.name)) tracker.update(staged.lines_present(), clean, lines, reason);
   }
   r.crossings += counts.crossings;
   r.consolidated = counts.consolidated;
@@ -250,7 +135,7 @@ BuildResult build_graph(const std::vector<SourceLine>& lines, const BuildOptions
   r.nodes_in_smaller_components = counts.nodes_in_smaller_components;
   r.lines_used = tracker.present();
 
-  result.graph = write_graph(graph, clean, lines, options);
+  result.graph = staged.write(lines, strings, options.default_width_m);
   if (result.graph.corridors.empty())
     throw InputError("lines", "no corridor remains of " + std::to_string(lines.size()) + " line(s) (" +
                          std::to_string(r.dropped.size()) + " dropped)");

@@ -1,12 +1,16 @@
 #pragma once
 // Internal stages of build_graph (not installed). Data flows:
 //   SourceLine -> CleanLine (builder.cpp) -> Noded (noding.cpp: shared vertices, crossings,
-//   snaps) -> chains and straight corridors in a WorkGraph (chains.cpp) -> model::Graph
-//   (builder.cpp) -> the clean-up stages of stages.hpp (stages.cpp, each running one pass of
-//   cleanup.cpp on a WorkGraph made from the graph) -> the output model::Graph (builder.cpp).
+//   snaps) -> chains and straight corridors in a WorkGraph (chains.cpp) -> StagedGraph
+//   (staged.cpp) -> the clean-up stages of stages.hpp as passes of cleanup.cpp (stages.cpp),
+//   run on the StagedGraph -> the output model::Graph (staged.cpp).
+// The public stage functions run the same passes on a model::Graph, converting it to a
+// WorkGraph and back around every pass; the StagedGraph keeps one WorkGraph and puts it, between
+// the passes, into the form that round trip would give it, without making the model::Graph.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -165,8 +169,73 @@ std::size_t keep_largest(WorkGraph& graph);                          // nodes dr
 struct CleanupCounts {
   std::size_t consolidated = 0, crossings = 0, fragments_dropped = 0, nodes_in_smaller_components = 0;
 };
-/// cleanup_pipeline (stages.hpp), with node_crossings after consolidation if `node_crossings`;
-/// the stages add what they count to *counts if given (it must outlive the pipeline's runs).
-Pipeline cleanup_stages(const BuildOptions& options, const StageHints& hints, bool node_crossings, CleanupCounts* counts);
+
+/// One clean-up pass of cleanup.cpp on a working graph whose corridor i has lines == {i} (the
+/// corridors of the stage's input graph); returns what the pass counts.
+using PassBody = std::function<std::size_t(WorkGraph&)>;
+
+/// Runs passes on a graph and, after each, brings the result into the form of the next pass's
+/// input: what writing it to a model::Graph and reading it back gives (stages.cpp: from_work,
+/// to_work). keep_merged_geometry: corridors merged in the pass keep their shape (else they
+/// are straight, StraightenOptions::keep_geometry); drop_isolated: nodes that had no corridor
+/// before the pass are dropped too (keep_largest_component).
+class PassRunner {
+ public:
+  virtual ~PassRunner() = default;
+  virtual std::size_t pass(const PassBody& body, bool keep_merged_geometry, bool drop_isolated) = 0;
+};
+
+/// A clean-up stage of stages.hpp as the passes it runs (one or more).
+struct PassStage {
+  std::string name;  // the stage function's name
+  std::function<void(PassRunner&)> run;
+};
+
+/// cleanup_pipeline (stages.hpp) as pass stages, with node_crossings after consolidation if
+/// `node_crossings`; the stages add what they count to *counts if given (it must outlive them).
+std::vector<PassStage> cleanup_pass_stages(const BuildOptions& options, bool node_crossings, CleanupCounts* counts);
+
+/// Runs a pass stage as the stage functions do: on a model::Graph, converted to a working graph
+/// and back around every pass (stages.cpp).
+model::Graph run_on_model(const model::Graph& graph, const StageHints& hints, const PassStage& stage);
+
+/// build_graph's corridors during the clean-up (staged.cpp): one WorkGraph in the form the
+/// stage functions would give it, kept so between passes without a model::Graph. It holds
+/// what that graph would carry: per corridor its provenance (clean line indices) and whether
+/// it has geometry, per node its id number (k of "n<k>") and whether it was isolated, and the
+/// ids of the corners (the bends, which straighten never dissolves). Corridor levels and
+/// layers come from the provenance, as build_graph's StageHints gave them (the level of the
+/// first line that has one, the layer of the last line).
+class StagedGraph final : public PassRunner {
+ public:
+  /// From build_corridors' result (corridor lines = clean line indices): the nodes with an
+  /// alive corridor in first-seen order, ids n1, n2, ...
+  StagedGraph(WorkGraph work, const std::vector<CleanLine>& lines);
+  std::size_t pass(const PassBody& body, bool keep_merged_geometry, bool drop_isolated) override;
+  /// Per clean line: 1 if an alive corridor came from it.
+  std::vector<char> lines_present() const;
+  /// The output graph: nodes "n1", ... and corridors "c1", ... in order, straight, positions on
+  /// the 1 mm grid, provenance the lines' ids in input order (ids of `input`).
+  model::Graph write(const std::vector<SourceLine>& input, const StringTable& strings,
+                     const std::optional<double>& default_width_m) const;
+  const WorkGraph& work() const { return work_; }
+  const std::vector<std::vector<std::uint32_t>>& provenance() const { return provenance_; }
+  const std::vector<std::uint32_t>& node_ids() const { return id_; }
+
+ private:
+  // The round trip after a pass: input_nodes nodes (and ids) were there before it.
+  void settle(std::size_t input_nodes, bool keep_merged_geometry, bool drop_isolated);
+  // A corridor as read back: stored in a direction it may be driven in, level and layer from
+  // its provenance, its only line itself, a loop dead.
+  void read_back(WorkCorridor& corridor, std::uint32_t index);
+
+  WorkGraph work_;
+  const std::vector<CleanLine>& lines_;
+  std::vector<std::vector<std::uint32_t>> provenance_;  // per corridor: clean lines, sorted, unique
+  std::vector<char> has_shape_;                         // per corridor: it has geometry
+  std::vector<std::uint32_t> id_;                       // per node: k of "n<k>"
+  std::vector<char> isolated_;                          // per node: no corridor refers to it
+  std::vector<char> corner_id_;                         // per id number k: n<k> is a corner
+};
 
 }  // namespace routegraph::importers::detail

@@ -1,6 +1,7 @@
 // The stage functions of stages.hpp: model::Graph -> the builder's WorkGraph -> one clean-up
-// pass of cleanup.cpp -> model::Graph. build_graph runs its clean-up through these very stages
-// (cleanup_stages), so there is one route.
+// pass of cleanup.cpp -> model::Graph, per pass. The stages are defined once, as passes
+// (detail::PassStage); build_graph runs the very same list (cleanup_pass_stages) on its
+// detail::StagedGraph, which gives every pass the input this round trip would give it.
 #include "routegraph/importers/polylines/stages.hpp"
 
 #include <algorithm>
@@ -159,145 +160,181 @@ void check_length(const char* stage, const char* name, double value) {
     throw ContractError(std::string(stage) + ": " + name + " must be finite and >= 0, got " + std::to_string(value));
 }
 
-}  // namespace
-
-namespace {
-
 void check_bend(const char* stage, double degrees) {
   if (!std::isfinite(degrees) || degrees <= 0.0 || degrees >= 180.0)
     throw ContractError(std::string(stage) + ": bend_threshold_deg must be in (0, 180), got " + std::to_string(degrees));
 }
 
-// One pass on the working graph of `graph`: pass(work) -> what it counts; the graph back.
-template <class Pass>
-std::pair<model::Graph, std::size_t> apply(const model::Graph& graph, const StageHints& hints, bool keep_merged_geometry,
-                                           bool drop_isolated, Pass&& pass) {
-  Working w = to_work(graph, hints);
-  const std::size_t count = pass(w.work);
-  return {from_work(graph, w, keep_merged_geometry, drop_isolated), count};
+// The passes on a model::Graph: each converts it to a working graph, runs and converts back.
+class ModelRunner final : public detail::PassRunner {
+ public:
+  ModelRunner(const model::Graph& graph, const StageHints& hints) : input_(graph), hints_(hints) {}
+  std::size_t pass(const detail::PassBody& body, bool keep_merged_geometry, bool drop_isolated) override {
+    const model::Graph& current = graph_ ? *graph_ : input_;
+    Working w = to_work(current, hints_);
+    const std::size_t count = body(w.work);
+    graph_ = from_work(current, w, keep_merged_geometry, drop_isolated);
+    return count;
+  }
+  model::Graph result() && { return graph_ ? std::move(*graph_) : input_; }
+
+ private:
+  const model::Graph& input_;
+  const StageHints& hints_;
+  std::optional<model::Graph> graph_;
+};
+
+model::Graph run_stage(const model::Graph& graph, const StageHints& hints, const detail::PassStage& stage) {
+  ModelRunner runner(graph, hints);
+  stage.run(runner);
+  return std::move(runner).result();
 }
 
-// The stages with what they count (for build_graph's report).
-std::pair<model::Graph, std::size_t> consolidate_counted(const model::Graph& graph, const ConsolidateOptions& options,
-                                                         const StageHints& hints, std::size_t& crossings) {
-  check_length("consolidate_junctions", "tolerance_m", options.tolerance_m);
-  return apply(graph, hints, false, false, [&](WorkGraph& work) {
-    const std::size_t merged = detail::consolidate(work, options.tolerance_m);
-    // Moving junctions to their centroids can make corridors cross.
-    if (merged > 0) crossings += detail::split_at_crossings(work);
-    return merged;
-  });
+// The stages as passes; counts (may be null) gets what they count. One definition for both
+// routes: the stage functions (ModelRunner) and build_graph (detail::StagedGraph).
+using detail::CleanupCounts;
+using detail::PassRunner;
+using detail::PassStage;
+
+PassStage consolidate_stage(double tolerance_m, CleanupCounts* counts) {
+  return {"consolidate_junctions", [tolerance_m, counts](PassRunner& runner) {
+            runner.pass(
+                [&](WorkGraph& work) {
+                  const std::size_t merged = detail::consolidate(work, tolerance_m);
+                  // Moving junctions to their centroids can make corridors cross.
+                  const std::size_t made = merged > 0 ? detail::split_at_crossings(work) : 0;
+                  if (counts) counts->consolidated += merged, counts->crossings += made;
+                  return merged;
+                },
+                false, false);
+          }};
 }
 
-std::pair<model::Graph, std::size_t> crossings_counted(const model::Graph& graph, const StageHints& hints) {
-  return apply(graph, hints, false, false, [](WorkGraph& work) { return detail::split_at_crossings(work); });
+PassStage crossings_stage(CleanupCounts* counts) {
+  return {"node_crossings", [counts](PassRunner& runner) {
+            const std::size_t made =
+                runner.pass([](WorkGraph& work) { return detail::split_at_crossings(work); }, false, false);
+            if (counts) counts->crossings += made;
+          }};
 }
 
-std::pair<model::Graph, std::size_t> fragments_counted(const model::Graph& graph, const FragmentOptions& options,
-                                                       const StageHints& hints) {
-  check_length("drop_fragments", "min_length_m", options.min_length_m);
-  return apply(graph, hints, false, false, [&](WorkGraph& work) { return detail::drop_fragments(work, options.min_length_m); });
+PassStage grid_stage(double resolution_m) {
+  return {"snap_to_grid", [resolution_m](PassRunner& runner) {
+            runner.pass(
+                [resolution_m](WorkGraph& work) {
+                  detail::round_and_merge(work, resolution_m);
+                  return std::size_t(0);
+                },
+                false, false);
+          }};
 }
 
-std::pair<model::Graph, std::size_t> largest_counted(const model::Graph& graph, const StageHints& hints) {
-  return apply(graph, hints, false, true, [](WorkGraph& work) { return detail::keep_largest(work); });
+std::size_t fragments_pass(PassRunner& runner, double min_length_m, CleanupCounts* counts) {
+  const std::size_t dropped =
+      runner.pass([min_length_m](WorkGraph& work) { return detail::drop_fragments(work, min_length_m); }, false, false);
+  if (counts) counts->fragments_dropped += dropped;
+  return dropped;
+}
+
+void straighten_pass(PassRunner& runner, const StraightenOptions& options) {
+  runner.pass(
+      [options](WorkGraph& work) {
+        detail::dissolve_straight_nodes(work, options.bend_threshold_deg, options.tolerance_m);
+        return std::size_t(0);
+      },
+      options.keep_geometry, false);
+}
+
+PassStage duplicates_stage() {
+  return {"merge_duplicate_corridors", [](PassRunner& runner) {
+            runner.pass(
+                [](WorkGraph& work) {
+                  detail::merge_duplicates(work);
+                  return std::size_t(0);
+                },
+                false, false);
+          }};
+}
+
+PassStage largest_stage(CleanupCounts* counts) {
+  return {"keep_largest_component", [counts](PassRunner& runner) {
+            const std::size_t dropped = runner.pass([](WorkGraph& work) { return detail::keep_largest(work); }, false, true);
+            if (counts) counts->nodes_in_smaller_components += dropped;
+          }};
 }
 
 }  // namespace
 
 model::Graph consolidate_junctions(const model::Graph& graph, const ConsolidateOptions& options, const StageHints& hints) {
-  std::size_t crossings = 0;
-  return consolidate_counted(graph, options, hints, crossings).first;
+  check_length("consolidate_junctions", "tolerance_m", options.tolerance_m);
+  return run_stage(graph, hints, consolidate_stage(options.tolerance_m, nullptr));
 }
 
-model::Graph node_crossings(const model::Graph& graph, const StageHints& hints) { return crossings_counted(graph, hints).first; }
+model::Graph node_crossings(const model::Graph& graph, const StageHints& hints) {
+  return run_stage(graph, hints, crossings_stage(nullptr));
+}
 
 model::Graph snap_to_grid(const model::Graph& graph, const GridOptions& options, const StageHints& hints) {
   if (!std::isfinite(options.resolution_m) || options.resolution_m <= 0.0)
     throw ContractError("snap_to_grid: resolution_m must be finite and > 0, got " + std::to_string(options.resolution_m));
-  return apply(graph, hints, false, false, [&](WorkGraph& work) {
-           detail::round_and_merge(work, options.resolution_m);
-           return std::size_t(0);
-         })
-      .first;
+  return run_stage(graph, hints, grid_stage(options.resolution_m));
 }
 
 model::Graph drop_fragments(const model::Graph& graph, const FragmentOptions& options, const StageHints& hints) {
-  return fragments_counted(graph, options, hints).first;
+  check_length("drop_fragments", "min_length_m", options.min_length_m);
+  return run_stage(graph, hints, {"drop_fragments", [&](PassRunner& runner) { fragments_pass(runner, options.min_length_m, nullptr); }});
 }
 
 model::Graph straighten(const model::Graph& graph, const StraightenOptions& options, const StageHints& hints) {
   check_length("straighten", "tolerance_m", options.tolerance_m);
   check_bend("straighten", options.bend_threshold_deg);
-  return apply(graph, hints, options.keep_geometry, false, [&](WorkGraph& work) {
-           detail::dissolve_straight_nodes(work, options.bend_threshold_deg, options.tolerance_m);
-           return std::size_t(0);
-         })
-      .first;
+  return run_stage(graph, hints, {"straighten", [&](PassRunner& runner) { straighten_pass(runner, options); }});
 }
 
 model::Graph merge_duplicate_corridors(const model::Graph& graph, const StageHints& hints) {
-  return apply(graph, hints, false, false, [](WorkGraph& work) {
-           detail::merge_duplicates(work);
-           return std::size_t(0);
-         })
-      .first;
+  return run_stage(graph, hints, duplicates_stage());
 }
 
 model::Graph keep_largest_component(const model::Graph& graph, const StageHints& hints) {
-  return largest_counted(graph, hints).first;
+  return run_stage(graph, hints, largest_stage(nullptr));
 }
 
 namespace detail {
 
-Pipeline cleanup_stages(const BuildOptions& options, const StageHints& hints, bool node_crossings, CleanupCounts* counts) {
+model::Graph run_on_model(const model::Graph& graph, const StageHints& hints, const PassStage& stage) {
+  return run_stage(graph, hints, stage);
+}
+
+std::vector<PassStage> cleanup_pass_stages(const BuildOptions& options, bool node_crossings, CleanupCounts* counts) {
   check_length("cleanup_pipeline", "consolidate_tolerance_m", options.consolidate_tolerance_m);
   check_length("cleanup_pipeline", "min_fragment_m", options.min_fragment_m);
   check_length("cleanup_pipeline", "straighten_tolerance_m", options.straighten_tolerance_m);
   check_bend("cleanup_pipeline", options.bend_threshold_deg);
-  // The stages' counts: the caller's, else a private one that lives as long as the stages.
-  const std::shared_ptr<CleanupCounts> shared =
-      counts ? std::shared_ptr<CleanupCounts>(counts, [](CleanupCounts*) {}) : std::make_shared<CleanupCounts>();
-  Pipeline pipeline;
-  if (options.consolidate_tolerance_m > 0.0)
-    pipeline.push_back({"consolidate_junctions", [shared, hints, tolerance = options.consolidate_tolerance_m](const model::Graph& g) {
-                          auto [out, merged] = consolidate_counted(g, {tolerance}, hints, shared->crossings);
-                          shared->consolidated += merged;
-                          return out;
-                        }});
-  if (node_crossings)
-    pipeline.push_back({"node_crossings", [shared, hints](const model::Graph& g) {
-                          auto [out, made] = crossings_counted(g, hints);
-                          shared->crossings += made;
-                          return out;
-                        }});
-  pipeline.push_back({"snap_to_grid", [hints](const model::Graph& g) { return snap_to_grid(g, {0.001}, hints); }});
-  pipeline.push_back({"drop_fragments", [shared, hints, options](const model::Graph& g) {
-                        // Dropping a fragment can leave a straight node, dissolving one a shorter
-                        // dead end: in turn until a drop drops nothing.
-                        model::Graph out = g;
-                        for (std::size_t dropped = 1; dropped > 0;) {
-                          auto [after, n] = fragments_counted(out, {options.min_fragment_m}, hints);
-                          dropped = n;
-                          shared->fragments_dropped += n;
-                          out = straighten(after, {options.bend_threshold_deg, options.straighten_tolerance_m, true}, hints);
-                        }
-                        return out;
-                      }});
-  pipeline.push_back({"merge_duplicate_corridors", [hints](const model::Graph& g) { return merge_duplicate_corridors(g, hints); }});
-  if (options.keep_largest_component)
-    pipeline.push_back({"keep_largest_component", [shared, hints](const model::Graph& g) {
-                          auto [out, dropped] = largest_counted(g, hints);
-                          shared->nodes_in_smaller_components += dropped;
-                          return out;
-                        }});
-  return pipeline;
+  std::vector<PassStage> stages;
+  if (options.consolidate_tolerance_m > 0.0) stages.push_back(consolidate_stage(options.consolidate_tolerance_m, counts));
+  if (node_crossings) stages.push_back(crossings_stage(counts));
+  stages.push_back(grid_stage(0.001));
+  const StraightenOptions straight{options.bend_threshold_deg, options.straighten_tolerance_m, true};
+  stages.push_back({"drop_fragments", [counts, min_length = options.min_fragment_m, straight](PassRunner& runner) {
+                      // Dropping a fragment can leave a straight node, dissolving one a shorter
+                      // dead end: in turn until a drop drops nothing.
+                      for (std::size_t dropped = 1; dropped > 0;) {
+                        dropped = fragments_pass(runner, min_length, counts);
+                        straighten_pass(runner, straight);
+                      }
+                    }});
+  stages.push_back(duplicates_stage());
+  if (options.keep_largest_component) stages.push_back(largest_stage(counts));
+  return stages;
 }
 
 }  // namespace detail
 
 Pipeline cleanup_pipeline(const BuildOptions& options, const StageHints& hints) {
-  return detail::cleanup_stages(options, hints, false, nullptr);
+  Pipeline pipeline;
+  for (PassStage& stage : detail::cleanup_pass_stages(options, false, nullptr))
+    pipeline.push_back({stage.name, [stage, hints](const model::Graph& g) { return run_stage(g, hints, stage); }});
+  return pipeline;
 }
 
 PipelineResult run_pipeline(model::Graph graph, const Pipeline& pipeline) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <initializer_list>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,30 @@ inline SourceLine make_line(std::string id, std::initializer_list<model::Vec2> p
   line.id = std::move(id);
   line.points = points;
   return line;
+}
+
+/// `count` random lines of 2-6 points in 100 m x 100 m (steps up to 15 m), a fifth one-way, half
+/// with a width, a tenth ending in a repeated point; ids "r0", "r1", ...
+inline std::vector<SourceLine> random_lines(unsigned seed, int count) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> coordinate(0.0, 100.0), step(-15.0, 15.0), unit(0.0, 1.0);
+  std::uniform_int_distribution<int> points(2, 6);
+  std::vector<SourceLine> lines;
+  for (int i = 0; i < count; ++i) {
+    SourceLine line;
+    line.id = "r" + std::to_string(i);
+    model::Vec2 p(coordinate(random), coordinate(random));
+    const int n = points(random);
+    for (int k = 0; k < n; ++k) {
+      line.points.push_back(p);
+      p += model::Vec2(step(random), step(random));
+    }
+    line.oneway = unit(random) < 0.2;
+    if (unit(random) < 0.5) line.width = 1.0 + unit(random);
+    if (unit(random) < 0.1) line.points.push_back(line.points.back());  // a repeated point
+    lines.push_back(std::move(line));
+  }
+  return lines;
 }
 
 /// The node within 1 cm of p, or nullptr.

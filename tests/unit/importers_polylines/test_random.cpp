@@ -9,28 +9,6 @@ namespace {
 
 using model::Vec2;
 
-std::vector<SourceLine> random_lines(unsigned seed, int count) {
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> coordinate(0.0, 100.0), step(-15.0, 15.0), unit(0.0, 1.0);
-  std::uniform_int_distribution<int> points(2, 6);
-  std::vector<SourceLine> lines;
-  for (int i = 0; i < count; ++i) {
-    SourceLine line;
-    line.id = "r" + std::to_string(i);
-    Vec2 p(coordinate(random), coordinate(random));
-    const int n = points(random);
-    for (int k = 0; k < n; ++k) {
-      line.points.push_back(p);
-      p += Vec2(step(random), step(random));
-    }
-    line.oneway = unit(random) < 0.2;
-    if (unit(random) < 0.5) line.width = 1.0 + unit(random);
-    if (unit(random) < 0.1) line.points.push_back(line.points.back());  // a repeated point
-    lines.push_back(std::move(line));
-  }
-  return lines;
-}
-
 void expect_well_formed(const model::Graph& graph, const BuildReport& report, std::size_t lines_in) {
   test::expect_valid(graph);
   EXPECT_EQ(report.lines_in, lines_in);
@@ -43,7 +21,7 @@ void expect_well_formed(const model::Graph& graph, const BuildReport& report, st
 TEST(BuildGraphRandom, TwoHundredRandomLinesValidate) {
   for (unsigned seed = 1; seed <= 6; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const auto lines = random_lines(seed, 200);
+    const auto lines = test::random_lines(seed, 200);
     const auto [graph, report] = build_graph(lines, {});
     expect_well_formed(graph, report, lines.size());
     EXPECT_GT(report.crossings, 100u);  // 200 random lines in 100 m x 100 m cross a lot
@@ -53,7 +31,7 @@ TEST(BuildGraphRandom, TwoHundredRandomLinesValidate) {
 TEST(BuildGraphRandom, RandomLinesWithConsolidationAndWithoutSnapping) {
   for (unsigned seed = 11; seed <= 14; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const auto lines = random_lines(seed, 200);
+    const auto lines = test::random_lines(seed, 200);
     BuildOptions options;
     options.consolidate_tolerance_m = 2.0;
     options.keep_largest_component = false;
