@@ -2,7 +2,7 @@
 #include "routegraph/geometry/intersect.hpp"
 
 #include <CGAL/Bbox_2.h>
-#include <CGAL/Box_intersection_d/Box_with_info_d.h>
+#include <CGAL/Box_intersection_d/Box_traits_d.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <tuple>
 #include <variant>
@@ -24,21 +25,47 @@ using Fast = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Exact = CGAL::Exact_predicates_exact_constructions_kernel;
 using Point = Fast::Point_2;
 using Segment = Fast::Segment_2;
-using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
+// The bounding box of one non-degenerate segment of an input polyline, in CGAL's box traits'
+// terms: 40 bytes, with the segment's place as its identity (CGAL's Box_with_info_d with an
+// explicit id is 48, and a separate segment record per box made 144 bytes per segment with the
+// copy box_self_intersection_d makes of the boxes).
+struct Box {
+  using NT = double;
+  using ID = std::size_t;
+  double lo[2], hi[2];
+  std::uint32_t polyline;  // index into the input vector
+  std::uint32_t vertex;    // the segment runs from points[vertex] to points[vertex + 1]
+  static int dimension() { return 2; }
+  double min_coord(int d) const { return lo[d]; }
+  double max_coord(int d) const { return hi[d]; }
+  ID id() const { return (ID(polyline) << 32) | vertex; }
+};
 
-// One non-degenerate segment of an input polyline.
-struct SegmentRef {
-  std::size_t polyline = 0;  // index into the input vector
-  std::size_t vertex = 0;    // the segment runs from points[vertex] to points[vertex + 1]
-  Segment segment;
+// The input as polylines (intersect of TaggedPolyline) or as single segments (TaggedSegment).
+struct PolylineInput {
+  const std::vector<TaggedPolyline>& lines;
+  std::size_t size() const { return lines.size(); }
+  std::size_t tag(std::size_t l) const { return lines[l].tag; }
+  std::size_t points(std::size_t l) const { return lines[l].points.size(); }
+  const model::Vec2& point(std::size_t l, std::size_t k) const { return lines[l].points[k]; }
+};
+struct SegmentInput {
+  const std::vector<TaggedSegment>& segments;
+  std::size_t size() const { return segments.size(); }
+  std::size_t tag(std::size_t l) const { return segments[l].tag; }
+  static std::size_t points(std::size_t) { return 2; }
+  const model::Vec2& point(std::size_t l, std::size_t k) const { return k == 0 ? segments[l].a : segments[l].b; }
 };
 
 bool finite(const model::Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
 // Near the first or last point of the polyline (where it ends at its node).
-bool near_end(const TaggedPolyline& line, const model::Vec2& p, double tolerance) {
-  return (p - line.points.front()).norm() <= tolerance || (p - line.points.back()).norm() <= tolerance;
+template <class Input>
+bool near_end(const Input& input, std::size_t l, const model::Vec2& p, double tolerance) {
+  return (p - input.point(l, 0)).norm() <= tolerance || (p - input.point(l, input.points(l) - 1)).norm() <= tolerance;
 }
+
+Segment segment_of(const model::Vec2& p, const model::Vec2& q) { return {Point(p.x(), p.y()), Point(q.x(), q.y())}; }
 
 model::Vec2 to_vec(const Point& p) { return {p.x(), p.y()}; }
 model::Vec2 to_vec(const Exact::Point_2& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
@@ -78,49 +105,43 @@ std::optional<model::Vec2> meeting_point(const Segment& a, const Segment& b) {
   return std::nullopt;
 }
 
-}  // namespace
-
-std::vector<Crossing> intersect(const std::vector<TaggedPolyline>& polylines, const IntersectOptions& options) {
+template <class Input>
+std::vector<Crossing> intersect_input(const Input& input, const IntersectOptions& options) {
   std::size_t most = 0;
-  for (const auto& line : polylines) most += line.points.empty() ? 0 : line.points.size() - 1;
-  std::vector<SegmentRef> segments;
+  for (std::size_t l = 0; l < input.size(); ++l) most += input.points(l) == 0 ? 0 : input.points(l) - 1;
   std::vector<Box> boxes;
-  segments.reserve(most);
   boxes.reserve(most);
-  for (std::size_t l = 0; l < polylines.size(); ++l) {
-    const auto& points = polylines[l].points;
-    for (std::size_t k = 0; k + 1 < points.size(); ++k) {
-      const model::Vec2& p = points[k];
-      const model::Vec2& q = points[k + 1];
+  for (std::size_t l = 0; l < input.size(); ++l)
+    for (std::size_t k = 0; k + 1 < input.points(l); ++k) {
+      const model::Vec2& p = input.point(l, k);
+      const model::Vec2& q = input.point(l, k + 1);
       if (!finite(p) || !finite(q) || p == q) continue;  // skipped: not finite or degenerate
-      boxes.emplace_back(CGAL::Bbox_2(std::min(p.x(), q.x()), std::min(p.y(), q.y()), std::max(p.x(), q.x()),
-                                      std::max(p.y(), q.y())),
-                         segments.size());
-      segments.push_back({l, k, Segment(Point(p.x(), p.y()), Point(q.x(), q.y()))});
+      boxes.push_back({{std::min(p.x(), q.x()), std::min(p.y(), q.y())},
+                       {std::max(p.x(), q.x()), std::max(p.y(), q.y())},
+                       static_cast<std::uint32_t>(l),
+                       static_cast<std::uint32_t>(k)});
     }
-  }
 
   std::vector<Crossing> crossings;
-  auto on_candidate = [&](const Box& box_a, const Box& box_b) {
-    const SegmentRef& a = segments[box_a.info()];
-    const SegmentRef& b = segments[box_b.info()];
-    const TaggedPolyline& line_a = polylines[a.polyline];
-    const TaggedPolyline& line_b = polylines[b.polyline];
-    if (line_a.tag == line_b.tag) return;  // same polyline (or same caller tag)
-    if (!CGAL::do_intersect(a.segment, b.segment)) return;  // exact, filtered predicate
-    const auto point = meeting_point(a.segment, b.segment);
+  auto on_candidate = [&](const Box& a, const Box& b) {
+    const std::size_t tag_a = input.tag(a.polyline), tag_b = input.tag(b.polyline);
+    if (tag_a == tag_b) return;  // same polyline (or same caller tag)
+    const Segment segment_a = segment_of(input.point(a.polyline, a.vertex), input.point(a.polyline, a.vertex + 1));
+    const Segment segment_b = segment_of(input.point(b.polyline, b.vertex), input.point(b.polyline, b.vertex + 1));
+    if (!CGAL::do_intersect(segment_a, segment_b)) return;  // exact, filtered predicate
+    const auto point = meeting_point(segment_a, segment_b);
     if (!point) return;
     const double tolerance = options.endpoint_tolerance_m;
-    if (near_end(line_a, *point, tolerance) && near_end(line_b, *point, tolerance)) return;  // common node
-    crossings.push_back({std::min(line_a.tag, line_b.tag), std::max(line_a.tag, line_b.tag), *point});
+    if (near_end(input, a.polyline, *point, tolerance) && near_end(input, b.polyline, *point, tolerance)) return;  // common node
+    crossings.push_back({std::min(tag_a, tag_b), std::max(tag_a, tag_b), *point});
   };
   // Closed boxes: touching boxes (a T, a horizontal and a vertical segment) are candidates too.
   // Cutoff (below it CGAL scans instead of splitting further): 1000, not CGAL's default 10:
   // 6 % fewer instructions for all of `validate` on a 100k-node street grid (issue 18,
   // docs/performance.md). The pairs reported are the same; only their order changes, and the
   // crossings are sorted below.
-  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), on_candidate, std::ptrdiff_t(1000),
-                                CGAL::Box_intersection_d::CLOSED);
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), on_candidate, CGAL::Box_intersection_d::Box_traits_d<Box>(),
+                                std::ptrdiff_t(1000), CGAL::Box_intersection_d::CLOSED);
 
   // Deterministic order; a meeting at an interior vertex is found by two segments: keep one.
   auto key = [](const Crossing& c) { return std::tuple(c.tag_a, c.tag_b, c.point.x(), c.point.y()); };
@@ -129,6 +150,16 @@ std::vector<Crossing> intersect(const std::vector<TaggedPolyline>& polylines, co
                               [&](const Crossing& l, const Crossing& r) { return key(l) == key(r); }),
                   crossings.end());
   return crossings;
+}
+
+}  // namespace
+
+std::vector<Crossing> intersect(const std::vector<TaggedPolyline>& polylines, const IntersectOptions& options) {
+  return intersect_input(PolylineInput{polylines}, options);
+}
+
+std::vector<Crossing> intersect(const std::vector<TaggedSegment>& segments, const IntersectOptions& options) {
+  return intersect_input(SegmentInput{segments}, options);
 }
 
 }  // namespace routegraph::geometry

@@ -61,11 +61,13 @@ void drop_consecutive_duplicates(std::vector<std::uint32_t>& sequence) {
   sequence.erase(std::unique(sequence.begin(), sequence.end()), sequence.end());
 }
 
-// A segment of a clean line, and the piece of plane it covers: its end points in a canonical
-// order (so that A-B and B-A are one piece) and the level and layer it lies on.
+// A segment of a clean line (8 bytes: a million of them are noded at once), and the piece of
+// plane it covers: its end points in a canonical order (so that A-B and B-A are one piece) and
+// the level and layer it lies on.
 struct SegmentRef {
   std::uint32_t line = 0, segment = 0;
-  Vec2 a{0.0, 0.0}, b{0.0, 0.0};
+  const Vec2& a(const std::vector<CleanLine>& lines) const { return lines[line].points[segment]; }
+  const Vec2& b(const std::vector<CleanLine>& lines) const { return lines[line].points[segment + 1]; }
 };
 using PieceKey = std::tuple<int, int, double, double, double, double>;
 PieceKey piece_key(const CleanLine& line, const Vec2& a, const Vec2& b) {
@@ -184,28 +186,36 @@ std::optional<std::vector<Vec2>> walk_back_and_forth(const CleanLine& line) {
 std::vector<Insertion> crossing_insertions(const std::vector<CleanLine>& lines,
                                            const std::vector<std::pair<std::uint32_t, std::uint32_t>>& carried) {
   std::vector<SegmentRef> all;
+  {
+    std::size_t count = 0;
+    for (const CleanLine& line : lines) count += line.points.empty() ? 0 : line.points.size() - 1;
+    all.reserve(count);
+  }
   for (std::uint32_t l = 0; l < lines.size(); ++l)
     for (std::uint32_t k = 0; k + 1 < lines[l].points.size(); ++k)
-      if (carried.empty() || !std::binary_search(carried.begin(), carried.end(), std::pair(l, k)))
-        all.push_back({l, k, lines[l].points[k], lines[l].points[k + 1]});
+      if (carried.empty() || !std::binary_search(carried.begin(), carried.end(), std::pair(l, k))) all.push_back({l, k});
   // piece_of[s]: the index of the first segment covering the same piece (first in input order).
-  std::vector<std::uint32_t> order(all.size());
-  for (std::uint32_t s = 0; s < all.size(); ++s) order[s] = s;
-  std::vector<PieceKey> keys(all.size());
-  for (std::uint32_t s = 0; s < all.size(); ++s) keys[s] = piece_key(lines[all[s].line], all[s].a, all[s].b);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return std::tie(keys[x], x) < std::tie(keys[y], y); });
   std::vector<std::uint32_t> piece_of(all.size());
-  for (std::size_t i = 0; i < order.size(); ++i)
-    piece_of[order[i]] = (i > 0 && keys[order[i]] == keys[order[i - 1]]) ? piece_of[order[i - 1]] : order[i];
+  {
+    std::vector<std::uint32_t> order(all.size());
+    for (std::uint32_t s = 0; s < all.size(); ++s) order[s] = s;
+    std::vector<PieceKey> keys(all.size());
+    for (std::uint32_t s = 0; s < all.size(); ++s) keys[s] = piece_key(lines[all[s].line], all[s].a(lines), all[s].b(lines));
+    std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return std::tie(keys[x], x) < std::tie(keys[y], y); });
+    for (std::size_t i = 0; i < order.size(); ++i)
+      piece_of[order[i]] = (i > 0 && keys[order[i]] == keys[order[i - 1]]) ? piece_of[order[i - 1]] : order[i];
+  }  // the keys go before the intersection's boxes come
 
-  std::vector<geometry::TaggedPolyline> pieces;  // tag = index of the piece's first segment
+  std::vector<geometry::TaggedSegment> pieces;  // tag = index of the piece's first segment
   for (std::uint32_t s = 0; s < all.size(); ++s)
-    if (piece_of[s] == s) pieces.push_back({s, {all[s].a, all[s].b}});
+    if (piece_of[s] == s) pieces.push_back({s, all[s].a(lines), all[s].b(lines)});
   geometry::IntersectOptions options;
   options.endpoint_tolerance_m = kShared;
+  std::vector<geometry::Crossing> crossings = geometry::intersect(pieces, options);
+  std::vector<geometry::TaggedSegment>().swap(pieces);
   // Meeting points per piece (the piece's first segment), then copied to every segment.
   std::vector<std::pair<std::uint32_t, Vec2>> meetings;
-  for (const geometry::Crossing& crossing : geometry::intersect(pieces, options)) {
+  for (const geometry::Crossing& crossing : crossings) {
     const std::uint32_t tags[2] = {static_cast<std::uint32_t>(crossing.tag_a), static_cast<std::uint32_t>(crossing.tag_b)};
     const CleanLine& x = lines[all[tags[0]].line];
     const CleanLine& y = lines[all[tags[1]].line];
@@ -214,13 +224,14 @@ std::vector<Insertion> crossing_insertions(const std::vector<CleanLine>& lines,
     // so that the vertex registry makes it one vertex.
     Vec2 point = crossing.point;
     for (std::uint32_t tag : tags)
-      for (const Vec2& end : {all[tag].a, all[tag].b})
+      for (const Vec2& end : {all[tag].a(lines), all[tag].b(lines)})
         if ((point - end).norm() <= kOnVertex) point = end;
     for (std::uint32_t tag : tags) {
-      if ((point - all[tag].a).norm() <= kShared || (point - all[tag].b).norm() <= kShared) continue;
+      if ((point - all[tag].a(lines)).norm() <= kShared || (point - all[tag].b(lines)).norm() <= kShared) continue;
       meetings.emplace_back(tag, point);
     }
   }
+  std::vector<geometry::Crossing>().swap(crossings);
   std::sort(meetings.begin(), meetings.end(), [](const auto& l, const auto& r) {
     return std::tie(l.first, l.second.x(), l.second.y()) < std::tie(r.first, r.second.x(), r.second.y());
   });
@@ -230,7 +241,8 @@ std::vector<Insertion> crossing_insertions(const std::vector<CleanLine>& lines,
     auto it = std::lower_bound(meetings.begin(), meetings.end(), piece,
                                [](const auto& meeting, std::uint32_t tag) { return meeting.first < tag; });
     for (; it != meetings.end() && it->first == piece; ++it)
-      insertions.push_back({all[s].line, all[s].segment, model::project_param(it->second, all[s].a, all[s].b), it->second, kNoVertex});
+      insertions.push_back({all[s].line, all[s].segment, model::project_param(it->second, all[s].a(lines), all[s].b(lines)), it->second,
+                            kNoVertex});
   }
   std::sort(insertions.begin(), insertions.end());
   return insertions;

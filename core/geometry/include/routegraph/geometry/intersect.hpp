@@ -14,6 +14,13 @@ struct TaggedPolyline {
   std::vector<model::Vec2> points;  ///< metres, at least 2
 };
 
+/// A single segment with a caller-chosen tag: intersect() of segments is that of the two-point
+/// polylines {tag, {a, b}}, without a vector per segment (noding a million segments).
+struct TaggedSegment {
+  std::size_t tag = 0;
+  model::Vec2 a{0.0, 0.0}, b{0.0, 0.0};  ///< metres
+};
+
 /// A point where two polylines meet.
 struct Crossing {
   std::size_t tag_a = 0, tag_b = 0;  ///< tag_a < tag_b
@@ -30,6 +37,9 @@ struct IntersectOptions {
 /// CGAL Epeck kernel, candidate pairs from a sweep over bounding boxes). Touching and
 /// overlapping segments count as crossings. Never throws for valid finite input; points that
 /// are not finite are skipped.
+/// At most 2^32 polylines of at most 2^32 points each.
 std::vector<Crossing> intersect(const std::vector<TaggedPolyline>& polylines, const IntersectOptions& options = {});
+/// The same for single segments (TaggedSegment).
+std::vector<Crossing> intersect(const std::vector<TaggedSegment>& segments, const IntersectOptions& options = {});
 
 }  // namespace routegraph::geometry
