@@ -113,11 +113,14 @@ BuildResult build_graph(const std::vector<SourceLine>& lines, const BuildOptions
     clean.push_back(std::move(line));
   }
 
-  const detail::Noded noded = detail::node_lines(clean, options.snap_tolerance_m);
-  r.crossings = noded.crossings;
-  r.snapped_ends = noded.snapped_ends;
   bool crossings_left = false;
-  WorkGraph work = detail::build_corridors(clean, noded, options, r.bends, crossings_left);
+  WorkGraph work;
+  {
+    const detail::Noded noded = detail::node_lines(clean, options.snap_tolerance_m);
+    r.crossings = noded.crossings;
+    r.snapped_ends = noded.snapped_ends;
+    work = detail::build_corridors(clean, noded, options, r.bends, crossings_left);
+  }  // the noded lines go before the clean-up
   LineTracker tracker(clean.size(), r);
   tracker.after(work, clean, lines, "collapsed to a point by snapping");
 

@@ -20,10 +20,17 @@ std::vector<std::uint32_t> merge_lines(const std::vector<std::uint32_t>& a, cons
 namespace {
 
 // One edge of the vertex graph: a segment between two consecutive vertices of some lines.
+// (56 bytes, no heap: a million of them are made at once; their lines are in EdgeLines.)
 struct Edge {
   std::uint32_t a = 0, b = 0;  // in the direction of the first line that has it
   Attributes attributes;       // forward = a -> b
-  std::vector<std::uint32_t> lines;
+};
+
+// Per edge, the lines that have it (sorted, unique), as one CSR table.
+struct EdgeLines {
+  std::vector<std::uint32_t> offsets, lines;
+  const std::uint32_t* begin(std::uint32_t edge) const { return lines.data() + offsets[edge]; }
+  const std::uint32_t* end(std::uint32_t edge) const { return lines.data() + offsets[edge + 1]; }
 };
 
 // A maximal path of edges through vertices that are not nodes.
@@ -39,20 +46,28 @@ bool allows(const Edge& edge, std::uint32_t from) { return from == edge.a ? edge
 
 std::uint32_t other_end(const Edge& edge, std::uint32_t v) { return v == edge.a ? edge.b : edge.a; }
 
-// The edges; piece_edges[o][i]: the edge of piece i of carrier o (noded.overlaps), whose lines
-// are not listed in the edge (build_corridors adds them to the chains: add_overlap_lines).
-std::vector<Edge> make_edges(const std::vector<CleanLine>& lines, const Noded& noded,
+// The edges and their lines; piece_edges[o][i]: the edge of piece i of carrier o
+// (noded.overlaps), whose lines are not listed in the edge (build_corridors adds them to the
+// chains: add_overlap_lines).
+std::vector<Edge> make_edges(const std::vector<CleanLine>& lines, const Noded& noded, EdgeLines& edge_lines,
                              std::vector<std::vector<std::uint32_t>>& piece_edges) {
+  std::size_t steps = 0;
+  for (const auto& sequence : noded.sequences) steps += sequence.empty() ? 0 : sequence.size() - 1;
+  for (const OverlapSpans& overlap : noded.overlaps) steps += overlap.vertices.size() - 1;
   std::vector<Edge> edges;
+  edges.reserve(steps);
   std::unordered_map<std::uint64_t, std::uint32_t> index;
+  index.reserve(steps);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // (edge, line)
+  pairs.reserve(steps);
   // What a line (or a carrier's spans) gives the edge u - v: `piece` drawn from u to v.
-  auto add = [&](std::uint32_t u, std::uint32_t v, const Attributes& piece) -> Edge& {
+  auto add = [&](std::uint32_t u, std::uint32_t v, const Attributes& piece) -> std::uint32_t {
     const std::uint64_t key = (std::uint64_t(std::min(u, v)) << 32) | std::max(u, v);
     auto [it, added] = index.try_emplace(key, static_cast<std::uint32_t>(edges.size()));
     if (added) {
-      Edge edge{u, v, {}, {}};
+      Edge edge{u, v, {}};
       edge.attributes.forward = edge.attributes.backward = false;
-      edges.push_back(std::move(edge));
+      edges.push_back(edge);
     }
     Edge& edge = edges[it->second];
     Attributes& attributes = edge.attributes;
@@ -62,7 +77,7 @@ std::vector<Edge> make_edges(const std::vector<CleanLine>& lines, const Noded& n
     if (!attributes.name) attributes.name = piece.name;
     if (!attributes.level) attributes.level = piece.level;
     attributes.layer = piece.layer;  // pieces of one edge share their vertices, hence their layer
-    return edge;
+    return it->second;
   };
   for (std::uint32_t l = 0; l < lines.size(); ++l) {
     const auto& sequence = noded.sequences[l];
@@ -76,24 +91,23 @@ std::vector<Edge> make_edges(const std::vector<CleanLine>& lines, const Noded& n
     const std::vector<std::uint32_t>* spans = l < noded.span_steps.size() ? &noded.span_steps[l] : nullptr;
     for (std::uint32_t k = 0; k + 1 < sequence.size(); ++k) {
       if (spans && std::binary_search(spans->begin(), spans->end(), k)) continue;  // a carrier's pieces
-      Edge& edge = add(sequence[k], sequence[k + 1], piece);
-      if (edge.lines.empty() || edge.lines.back() != l) edge.lines.push_back(l);
+      pairs.emplace_back(add(sequence[k], sequence[k + 1], piece), l);
     }
   }
   piece_edges.assign(noded.overlaps.size(), {});
   for (std::size_t o = 0; o < noded.overlaps.size(); ++o) {
     const OverlapSpans& overlap = noded.overlaps[o];
     const std::vector<Attributes> pieces = piece_attributes(overlap, lines);
-    for (std::size_t i = 0; i < pieces.size(); ++i) {
-      add(overlap.vertices[i], overlap.vertices[i + 1], pieces[i]);
-      piece_edges[o].push_back(index.at((std::uint64_t(std::min(overlap.vertices[i], overlap.vertices[i + 1])) << 32) |
-                                        std::max(overlap.vertices[i], overlap.vertices[i + 1])));
-    }
+    for (std::size_t i = 0; i < pieces.size(); ++i) piece_edges[o].push_back(add(overlap.vertices[i], overlap.vertices[i + 1], pieces[i]));
   }
-  for (Edge& edge : edges) {
-    std::sort(edge.lines.begin(), edge.lines.end());
-    edge.lines.erase(std::unique(edge.lines.begin(), edge.lines.end()), edge.lines.end());
-  }
+  std::unordered_map<std::uint64_t, std::uint32_t>().swap(index);
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  edge_lines.offsets.assign(edges.size() + 1, 0);
+  for (const auto& [edge, line] : pairs) ++edge_lines.offsets[edge + 1];
+  for (std::size_t e = 0; e < edges.size(); ++e) edge_lines.offsets[e + 1] += edge_lines.offsets[e];
+  edge_lines.lines.reserve(pairs.size());
+  for (const auto& [edge, line] : pairs) edge_lines.lines.push_back(line);
   return edges;
 }
 
@@ -207,12 +221,13 @@ void emit_corridors(const Chain& chain, const std::vector<std::size_t>& splits, 
   }
 }
 
-}  // namespace
-
-WorkGraph build_corridors(const std::vector<CleanLine>& lines, const Noded& noded, const BuildOptions& options,
-                          std::size_t& bends, bool& crossings_left) {
+// The chains with their directions (relative to the chain) and their lines (of all their edges
+// and carriers' pieces); the edges are gone when it returns (a million of them: they are not
+// kept while the corridors are made).
+std::vector<Chain> directed_chains(const std::vector<CleanLine>& lines, const Noded& noded, const BuildOptions& options) {
   std::vector<std::vector<std::uint32_t>> piece_edges;
-  const std::vector<Edge> edges = make_edges(lines, noded, piece_edges);
+  EdgeLines edge_lines;
+  const std::vector<Edge> edges = make_edges(lines, noded, edge_lines, piece_edges);
   std::vector<Chain> chains = make_chains(edges, noded.positions.size(), options.straighten_tolerance_m);
   std::vector<std::vector<std::uint32_t>> overlap_lines;  // per chain: the lines of its carriers' pieces
   if (!noded.overlaps.empty()) {
@@ -226,16 +241,25 @@ WorkGraph build_corridors(const std::vector<CleanLine>& lines, const Noded& node
       add_overlap_lines(noded.overlaps[o], chain_of_piece, overlap_lines);
     }
   }
-  for (std::size_t c = 0; c < chains.size(); ++c) {  // directions relative to the chain, provenance from all its edges
+  for (std::size_t c = 0; c < chains.size(); ++c) {
     Chain& chain = chains[c];
     const Edge& first = edges[chain.edges.front()];
     chain.attributes.forward = allows(first, chain.vertices[0]);
     chain.attributes.backward = allows(first, chain.vertices[1]);
-    for (std::uint32_t e : chain.edges) chain.lines.insert(chain.lines.end(), edges[e].lines.begin(), edges[e].lines.end());
+    for (std::uint32_t e : chain.edges) chain.lines.insert(chain.lines.end(), edge_lines.begin(e), edge_lines.end(e));
     if (!overlap_lines.empty()) chain.lines.insert(chain.lines.end(), overlap_lines[c].begin(), overlap_lines[c].end());
     std::sort(chain.lines.begin(), chain.lines.end());
     chain.lines.erase(std::unique(chain.lines.begin(), chain.lines.end()), chain.lines.end());
+    std::vector<std::uint32_t>().swap(chain.edges);  // not needed any more
   }
+  return chains;
+}
+
+}  // namespace
+
+WorkGraph build_corridors(const std::vector<CleanLine>& lines, const Noded& noded, const BuildOptions& options,
+                          std::size_t& bends, bool& crossings_left) {
+  std::vector<Chain> chains = directed_chains(lines, noded, options);
 
   // Straighten; where a straightened corridor crosses another one (it cut a corner of the
   // line past some other line), straighten both chains again with a quarter of the tolerance,

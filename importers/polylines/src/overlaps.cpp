@@ -37,10 +37,19 @@ double direction_angle(const Vec2& a, const Vec2& b) {
   return angle;
 }
 
+struct Group {  // a range of the sorted candidates (not a copy: a group can hold half of them)
+  const Candidate* first;
+  std::size_t count;
+  std::size_t size() const { return count; }
+  const Candidate* begin() const { return first; }
+  const Candidate* end() const { return first + count; }
+  const Candidate& operator[](std::size_t i) const { return first[i]; }
+};
+
 // Splits `group` (candidates of one level and layer, similar directions) into sets lying on one
 // straight line within kOnLine, and those into connected sets of positive overlaps; appends every
 // set that holds two different pieces.
-void split_group(std::vector<Candidate> group, const std::vector<CleanLine>& lines, std::vector<CollinearOverlap>& out) {
+void split_group(const Group group, const std::vector<CleanLine>& lines, std::vector<CollinearOverlap>& out) {
   if (group.size() < 2) return;
   const Candidate& longest = *std::max_element(group.begin(), group.end(), [](const Candidate& x, const Candidate& y) {
     return x.length < y.length;
@@ -109,6 +118,11 @@ void split_group(std::vector<Candidate> group, const std::vector<CleanLine>& lin
 
 std::vector<CollinearOverlap> find_collinear_overlaps(const std::vector<CleanLine>& lines) {
   std::vector<Candidate> all;
+  {
+    std::size_t count = 0;
+    for (const CleanLine& line : lines) count += line.points.empty() ? 0 : line.points.size() - 1;
+    all.reserve(count);
+  }
   for (std::uint32_t l = 0; l < lines.size(); ++l) {
     const auto& points = lines[l].points;
     for (std::uint32_t k = 0; k + 1 < points.size(); ++k)
@@ -125,7 +139,7 @@ std::vector<CollinearOverlap> find_collinear_overlaps(const std::vector<CleanLin
     while (last < all.size() && lines[all[last].line].level == line.level && lines[all[last].line].layer == line.layer &&
            all[last].angle - all[last - 1].angle <= kAngle)
       ++last;
-    if (last - first >= 2) split_group({all.begin() + std::ptrdiff_t(first), all.begin() + std::ptrdiff_t(last)}, lines, overlaps);
+    if (last - first >= 2) split_group({all.data() + first, last - first}, lines, overlaps);
     first = last;
   }
   return overlaps;
