@@ -5,9 +5,10 @@
 // them on any graph, and a pipeline is a plain list of stages, the same for every input kind.
 //
 // Each stage takes a graph and returns the cleaned graph; the input is not changed. build_graph
-// runs its clean-up through these functions (cleanup_pipeline): one route. A stage converts the
-// graph to the builder's working graph, runs one pass of importers/polylines/src/cleanup.cpp
-// and converts back.
+// runs the same stages in the same order (cleanup_pipeline's list, defined once): one route. A
+// stage converts the graph to the builder's working graph, runs its passes of
+// importers/polylines/src/cleanup.cpp and converts back; build_graph keeps its working graph
+// between the passes in the form that round trip gives it (README, "Stage functions").
 //
 // What a stage keeps: graph name, origin, levels; node ids, names and levels; corridor ids,
 // names, widths, provenance (united when corridors merge), one-way direction (a corridor
