@@ -103,3 +103,32 @@ TEST(Intersect, GridOfStraightLinesHasEveryInteriorCrossing) {
   for (int i = 0; i < 20; ++i) lines.push_back(line(lines.size(), {{double(i), -1}, {double(i), 20}}));
   EXPECT_EQ(intersect(lines).size(), 400u);
 }
+
+TEST(Intersect, SegmentsGiveTheCrossingsOfTheirTwoPointPolylines) {
+  // Random segments between points of a coarse lattice, so that crossings, T's, shared ends,
+  // collinear overlaps, copies and degenerate segments all occur; some tags repeat (a
+  // polyline's pieces, whose meetings are not reported).
+  using routegraph::geometry::TaggedSegment;
+  std::uint32_t state = 12345;
+  const auto next = [&state](int n) {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<int>((state >> 8) % static_cast<std::uint32_t>(n));
+  };
+  std::vector<TaggedSegment> segments;
+  std::vector<TaggedPolyline> polylines;
+  for (std::size_t i = 0; i < 400; ++i) {
+    const Vec2 a(next(12), next(12)), b(next(12), next(12));
+    const std::size_t tag = next(5) == 0 && i > 0 ? segments.back().tag : i;
+    segments.push_back({tag, a, b});
+    polylines.push_back(line(tag, {a, b}));
+  }
+  const auto from_segments = intersect(segments);
+  const auto from_polylines = intersect(polylines);
+  ASSERT_GT(from_polylines.size(), 1000u);
+  ASSERT_EQ(from_segments.size(), from_polylines.size());
+  for (std::size_t k = 0; k < from_polylines.size(); ++k) {
+    EXPECT_EQ(from_segments[k].tag_a, from_polylines[k].tag_a);
+    EXPECT_EQ(from_segments[k].tag_b, from_polylines[k].tag_b);
+    EXPECT_EQ(from_segments[k].point, from_polylines[k].point);
+  }
+}
