@@ -65,17 +65,18 @@ void add_edit_arguments(CLI::App& app, OutputTarget& target) {
 model::Graph load_graph(const std::filesystem::path& path) { return io::read_graph(path); }
 
 int save_edited(const model::Graph& graph, const OutputTarget& target, const Context& context,
-                const std::string& summary, io::OutputSet* outputs) {
+                const std::string& summary, io::OutputSet* outputs, const validation::Report* validated) {
   const std::string destination = target.in_place ? target.graph : target.output;
-  const validation::Report report = validation::validate(graph);
-  if (report.has_errors()) {
+  const validation::Report report = validated ? validation::Report{} : validation::validate(graph);
+  const validation::Report& checked = validated ? *validated : report;
+  if (checked.has_errors()) {
     std::vector<validation::Issue> errors;
-    std::copy_if(report.issues.begin(), report.issues.end(), std::back_inserter(errors),
+    std::copy_if(checked.issues.begin(), checked.issues.end(), std::back_inserter(errors),
                  [](const validation::Issue& i) { return i.severity == validation::Severity::error; });
     print_issues(std::cout, errors);  // the reason for the refusal: printed even when quiet
     if (!target.force)
       throw routegraph::Error("not writing " + destination + ": the edited graph has " +
-                              counted(report.errors, "error-level issue") + " (--force writes it anyway)");
+                              counted(checked.errors, "error-level issue") + " (--force writes it anyway)");
   }
   if (outputs) {
     outputs->stage(destination, io::serialise_graph(graph, io::format_from_path(destination)));
@@ -84,7 +85,7 @@ int save_edited(const model::Graph& graph, const OutputTarget& target, const Con
     io::write_graph(graph, destination);
   }
   std::string line = summary + "; wrote " + destination;
-  if (report.has_errors()) line += " despite " + counted(report.errors, "error-level issue");
+  if (checked.has_errors()) line += " despite " + counted(checked.errors, "error-level issue");
   note(context, line);
   return kExitOk;
 }

@@ -14,6 +14,10 @@
 #include "routegraph/model/graph.hpp"
 #include "routegraph/validation/issue.hpp"
 
+namespace routegraph::validation {
+struct Report;
+}
+
 namespace routegraph::cli {
 
 using Json = nlohmann::ordered_json;  // keeps keys in the order they are written
@@ -79,7 +83,8 @@ model::Graph load_graph(const std::filesystem::path& path);
 /// Returns kExitOk. With `outputs`, the graph joins the run's other staged outputs and they
 /// are all committed together (on a refusal none of them is touched).
 int save_edited(const model::Graph& graph, const OutputTarget& target, const Context& context,
-                const std::string& summary, io::OutputSet* outputs = nullptr);
+                const std::string& summary, io::OutputSet* outputs = nullptr,
+                const validation::Report* validated = nullptr);
 
 // --- output ---------------------------------------------------------------------------------
 /// A line of chatter on stdout, suppressed by --quiet.

@@ -159,7 +159,12 @@ int run_import(ImportState& state, const Context& context) {
   for (const std::string& line : imported.notes) note(context, line);
 
   const model::Graph& graph = imported.graph;
-  const model::Topology topology(graph);
+  std::size_t junctions = 0, turn_junctions = 0;
+  {
+    const model::Topology topology(graph);
+    junctions = topology.junction_count();
+    turn_junctions = topology.turn_junction_count();
+  }
   const validation::Report validation = validation::validate(graph);
   Json report = Json::object();
   report["kind"] = importer.name;
@@ -168,8 +173,8 @@ int run_import(ImportState& state, const Context& context) {
   for (const auto& [key, value] : imported.report.items()) report[key] = value;
   report["nodes"] = graph.nodes.size();
   report["corridors"] = graph.corridors.size();
-  report["junctions"] = topology.junction_count();
-  report["turn_junctions"] = topology.turn_junction_count();
+  report["junctions"] = junctions;
+  report["turn_junctions"] = turn_junctions;
   report["total_length_m"] = model::total_length(graph);
   report["validation"] = {{"errors", validation.errors}, {"warnings", validation.warnings}, {"infos", validation.infos}};
 
@@ -188,7 +193,7 @@ int run_import(ImportState& state, const Context& context) {
   target.force = state.force;
   return save_edited(graph, target, context,
                      "imported " + counted(graph.nodes.size(), "node") + ", " + counted(graph.corridors.size(), "corridor"),
-                     &outputs);
+                     &outputs, &validation);
 }
 
 }  // namespace
