@@ -157,6 +157,21 @@ simulation::SimulatedDrive drive_on(const model::Topology& truth, double metres,
   return simulation::simulate(truth, simulation::random_walk(truth, metres, seed), {}, {}, seed);
 }
 
+// One engine on a hazard: `localize(user, drive, seed)` for 600 m drives on `truth`, seeds 1-3,
+// localizes (before half the drive if `in_first_half`), is right >= 90 % of the time after, and
+// is confident but wrong on at most 5 % of the samples.
+template <typename Localize>
+void expect_localizes(const model::Topology& truth, const model::Topology& user, bool in_first_half,
+                      const Localize& localize) {
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const Result r = localize(user, drive_on(truth, 600.0, seed), seed);
+    EXPECT_GE(r.localized_at_m, 0.0) << "seed " << seed;
+    if (in_first_half) EXPECT_LE(r.localized_at_m, r.driven_m / 2) << "seed " << seed;
+    EXPECT_GE(r.right_after, 0.9) << "seed " << seed;
+    EXPECT_LE(r.confident_wrong, 0.05) << "seed " << seed;
+  }
+}
+
 }  // namespace
 
 TEST(IndependentGraphs, TheViewRemovesDoorSpursAndRecoversTheFloor) {
@@ -341,25 +356,13 @@ TEST(IndependentGraphs, DISABLED_AGentlyCurvingOutdoorPathWithOneSidedReturns) {
 TEST(ShapeEngine, DoorSpursEveryThreeMetres) {
   const model::Graph clean = floor_plan();
   const model::Topology truth(clean), user(with_door_spurs(clean, 3.0, 1.5));
-  for (std::uint64_t seed : {1, 2, 3}) {
-    const auto sim = drive_on(truth, 600.0, seed);
-    const Result r = localize_by_shape(user, sim, seed);
-    EXPECT_GE(r.localized_at_m, 0.0) << "seed " << seed;
-    EXPECT_LE(r.localized_at_m, r.driven_m / 2) << "seed " << seed;
-    EXPECT_GE(r.right_after, 0.9) << "seed " << seed;
-    EXPECT_LE(r.confident_wrong, 0.05) << "seed " << seed;
-  }
+  expect_localizes(truth, user, true, localize_by_shape);
 }
 
 TEST(ShapeEngine, JunctionKnotsOfShortCorridors) {
   const model::Graph clean = floor_plan();
   const model::Topology truth(clean), user(with_knots(clean));
-  for (std::uint64_t seed : {1, 2, 3}) {
-    const Result r = localize_by_shape(user, drive_on(truth, 600.0, seed), seed);
-    EXPECT_GE(r.localized_at_m, 0.0) << "seed " << seed;
-    EXPECT_GE(r.right_after, 0.9) << "seed " << seed;
-    EXPECT_LE(r.confident_wrong, 0.05) << "seed " << seed;
-  }
+  expect_localizes(truth, user, false, localize_by_shape);
 }
 
 TEST(ShapeEngine, AGentlyCurvingOutdoorPathWithOneSidedReturns) {
@@ -442,24 +445,13 @@ TEST(CrossCheck, RejectsAnAgreementRadiusThatIsNotPositive) {
 TEST(CrossCheck, DoorSpursEveryThreeMetres) {
   const model::Graph clean = floor_plan();
   const model::Topology truth(clean), user(with_door_spurs(clean, 3.0, 1.5));
-  for (std::uint64_t seed : {1, 2, 3}) {
-    const Result r = localize_cross_checked(user, drive_on(truth, 600.0, seed), seed);
-    EXPECT_GE(r.localized_at_m, 0.0) << "seed " << seed;
-    EXPECT_LE(r.localized_at_m, r.driven_m / 2) << "seed " << seed;
-    EXPECT_GE(r.right_after, 0.9) << "seed " << seed;
-    EXPECT_LE(r.confident_wrong, 0.05) << "seed " << seed;
-  }
+  expect_localizes(truth, user, true, localize_cross_checked);
 }
 
 TEST(CrossCheck, JunctionKnotsOfShortCorridors) {
   const model::Graph clean = floor_plan();
   const model::Topology truth(clean), user(with_knots(clean));
-  for (std::uint64_t seed : {1, 2, 3}) {
-    const Result r = localize_cross_checked(user, drive_on(truth, 600.0, seed), seed);
-    EXPECT_GE(r.localized_at_m, 0.0) << "seed " << seed;
-    EXPECT_GE(r.right_after, 0.9) << "seed " << seed;
-    EXPECT_LE(r.confident_wrong, 0.05) << "seed " << seed;
-  }
+  expect_localizes(truth, user, false, localize_cross_checked);
 }
 
 // What neither engine alone manages (ShapeEngine.DISABLED_IsNotConfidentOnAGraphOfAnotherBuilding):
