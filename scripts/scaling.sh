@@ -25,14 +25,15 @@
 #               per size ("3 3 1": one run at the largest size)
 # Environment: SCALING_SIZES="0 1 2" picks size indices (0 = smallest); SCALING_ONLY=REGEX runs
 # only the commands whose name matches (grep -E); SCALING_LONG_DRIVE_SIZES (default "0 1"): the
-# sizes at which `localize` also runs a 100 m drive (the 30 m drive has no corner, so the
+# sizes at which `localize` (`--engine routeloc`, and `crosscheck`, the default since
+# 2026-12-25) also runs a 100 m drive (the 30 m drive has no corner, so the
 # localizer never propagates; the 100 m one has about 6 corners and costs O(samples x live
 # hypotheses): minutes at 10^6 junctions); PYTHON (default /usr/bin/python3, Debian's, numpy).
 # Output: OUT_DIR/raw.tsv (one line per run: command, size index, N, wall, cpu, rss KiB, load
 # average before the run) and the table on stdout (also OUT_DIR/table.md).
 set -euo pipefail
 if [[ $# -lt 2 ]]; then
-  sed -n '2,31p' "$0" >&2
+  sed -n '2,33p' "$0" >&2
   exit 2
 fi
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -106,9 +107,14 @@ for s in "${sizes[@]}"; do
   measure "route (corner to corner)" "$s" "$n" "$rg" route "$d/grid.rgx" --from n0_0 --to "$last"
   measure "simulate (100 m walk)" "$s" "$n" "$rg" simulate "$d/grid.rgx" --random-walk 100 --seed 3 \
     -o "$d/sim.log" --truth "$d/sim.truth.csv"
-  measure "localize (30 m simulated drive)" "$s" "$n" "$rg" localize "$d/grid.rgx" "$d/drive.log" -o "$d/trace.csv"
+  # Corner matching (the rows before 2026-12-25, when it was the default), then the default.
+  measure "localize (30 m simulated drive)" "$s" "$n" "$rg" localize "$d/grid.rgx" "$d/drive.log" -o "$d/trace.csv" \
+    --engine routeloc
   if grep -qw "$s" <<< "${SCALING_LONG_DRIVE_SIZES:-0 1}"; then
-    measure "localize (100 m simulated drive)" "$s" "$n" "$rg" localize "$d/grid.rgx" "$d/drive100.log" -o "$d/trace100.csv"
+    measure "localize (100 m simulated drive)" "$s" "$n" "$rg" localize "$d/grid.rgx" "$d/drive100.log" \
+      -o "$d/trace100.csv" --engine routeloc
+    measure "localize (100 m simulated drive, crosscheck)" "$s" "$n" "$rg" localize "$d/grid.rgx" "$d/drive100.log" \
+      -o "$d/trace100c.csv" --engine crosscheck
   fi
 
   # imports: N = junctions of the result (the input grows with it)
