@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <numeric>
 #include <unordered_map>
@@ -28,10 +29,17 @@ ShapeLocalizer::ShapeLocalizer(const model::Topology& topology, const ShapeOptio
     throw ContractError("shape localizer: heading_floor must be in (0, 1)");
   const auto corridors = topology_.corridors();
   arcs_.resize(corridors.size());
+  headings_.resize(corridors.size());
   spawn_cdf_.resize(corridors.size());
   double sum = 0.0;
   for (std::size_t c = 0; c < corridors.size(); ++c) {
-    arcs_[c] = model::arc_lengths(corridors[c].polyline);
+    const auto& line = corridors[c].polyline;
+    arcs_[c] = model::arc_lengths(line);
+    headings_[c].assign(line.size(), 0.0);
+    for (std::size_t i = 1; i < line.size(); ++i) {
+      const model::Vec2 d = line[i] - line[i - 1];
+      headings_[c][i] = std::atan2(d.y(), d.x());
+    }
     sum += polyline_length(static_cast<model::DirectedIndex>(c));
     spawn_cdf_[c] = sum;
   }
@@ -53,7 +61,8 @@ void ShapeLocalizer::reset() {
 }
 
 double ShapeLocalizer::heading_at(model::DirectedIndex c, double offset) const {
-  return model::heading_along(topology_.corridor(c).polyline, arcs_[c], offset);
+  const auto& headings = headings_[c];
+  return headings.size() < 2 ? 0.0 : headings[model::segment_at(arcs_[c], offset)];
 }
 
 model::Vec2 ShapeLocalizer::point_at(model::DirectedIndex c, double offset) const {
@@ -73,12 +82,18 @@ void ShapeLocalizer::spawn(Particle& p, double odometry_heading) {
   p.fit = static_cast<float>(options_.fit_good);
 }
 
-void ShapeLocalizer::move(Particle& p, double ds, double odometry_heading) {
+std::size_t ShapeLocalizer::skip_to_next(double chance) {
+  if (!(chance > 0.0)) return std::numeric_limits<std::size_t>::max();
+  if (chance >= 1.0) return 0;
+  return std::geometric_distribution<std::size_t>(chance)(rng_);
+}
+
+void ShapeLocalizer::move(Particle& p, double ds, double along_sigma, bool turn_round, double odometry_heading) {
   std::normal_distribution<double> unit(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  double offset = p.offset + ds * (1.0 + options_.distance_noise * unit(rng_)) + options_.along_noise_m * unit(rng_);
+  double offset = p.offset + ds + along_sigma * unit(rng_);
   model::DirectedIndex c = p.corridor;
-  if (uniform(rng_) < options_.turn_round_per_m * ds) {
+  if (turn_round) {
     const auto reverse = topology_.corridor(c).reverse;
     if (reverse != model::kNone) {
       offset = polyline_length(c) - offset;
@@ -139,10 +154,16 @@ void ShapeLocalizer::update(double ds, double odometry_heading, std::optional<do
   const double sigma = options_.heading_sigma_deg * kPi / 180.0;
   const double floor = options_.heading_floor;
   const double blend = std::min(1.0, ds / options_.fit_window_m);
+  // The relative and the absolute along noise, both normal, add up to one normal.
+  const double along_sigma = std::hypot(options_.distance_noise * ds, options_.along_noise_m);
+  const double turn_chance = options_.turn_round_per_m * ds;
+  std::size_t next_turn = skip_to_next(turn_chance);
   double sum = 0.0;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     Particle& p = particles_[i];
-    move(p, ds, odometry_heading);
+    const bool turn_round = next_turn == 0;
+    next_turn = turn_round ? skip_to_next(turn_chance) : next_turn - 1;
+    move(p, ds, along_sigma, turn_round, odometry_heading);
     const double d = model::wrap_angle(odometry_heading + p.phi - heading_at(p.corridor, p.offset));
     double per_metre = floor + (1.0 - floor) * std::exp(-0.5 * d * d / (sigma * sigma));
     if (free_width) {
@@ -169,13 +190,14 @@ void ShapeLocalizer::update(double ds, double odometry_heading, std::optional<do
   }
   resample();
   // Injection: a few uniform particles, at the mean weight, so a wrong convergence can recover.
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
   const double w = 1.0 / static_cast<double>(particles_.size());
-  for (std::size_t i = 0; i < particles_.size(); ++i)
-    if (uniform(rng_) < options_.inject) {
-      spawn(particles_[i], odometry_heading);
-      weights_[i] = w;
-    }
+  for (std::size_t i = skip_to_next(options_.inject); i < particles_.size();) {
+    spawn(particles_[i], odometry_heading);
+    weights_[i] = w;
+    const std::size_t skip = skip_to_next(options_.inject);
+    if (skip >= particles_.size() - i) break;
+    i += skip + 1;
+  }
   const double total = std::accumulate(weights_.begin(), weights_.end(), 0.0);
   for (double& weight : weights_) weight /= total;
   cache_valid_ = false;
@@ -245,28 +267,21 @@ std::vector<Estimate> ShapeLocalizer::alternatives(std::size_t k) const {
     const auto sector = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor((directions[i] + kPi) / (kPi / 4.0))) & 7);
     keys[i] = (ix << 23) | (iy << 3) | sector;
   }
-  std::vector<std::uint32_t>& order = order_;
-  order.resize(n);
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
+  auto& buckets = buckets_;
   while (places.size() < k) {
     // The heaviest bucket of what is left defines a centre and a direction; every particle near
-    // it going the same way belongs to that place.
+    // it going the same way belongs to that place. Ties: the smaller key, so the choice does not
+    // depend on the hash table's order.
+    buckets.clear();
+    for (std::size_t i = 0; i < n; ++i)
+      if (!taken[i]) buckets[keys[i]] += weights_[i];
     std::uint64_t best_key = 0;
     double best = 0.0;
-    for (std::size_t run = 0; run < n;) {
-      std::size_t end = run;
-      double weight = 0.0;
-      while (end < n && keys[order[end]] == keys[order[run]]) {
-        if (!taken[order[end]]) weight += weights_[order[end]];
-        ++end;
-      }
-      if (weight > best) {
+    for (const auto& [key, weight] : buckets)
+      if (weight > best || (weight == best && weight > 0.0 && key < best_key)) {
         best = weight;
-        best_key = keys[order[run]];
+        best_key = key;
       }
-      run = end;
-    }
     if (!(best > 0.0)) break;
     model::Vec2 centre(0.0, 0.0);
     double sx = 0.0, sy = 0.0, in_bucket = 0.0;

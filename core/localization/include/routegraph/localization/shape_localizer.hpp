@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <unordered_map>
 #include <vector>
 
 #include "routegraph/corners/generalizer.hpp"
@@ -108,8 +109,11 @@ class ShapeLocalizer {
   };
   void spawn(Particle& p, double odometry_heading);
   void update(double ds, double odometry_heading, std::optional<double> free_width);
-  void move(Particle& p, double ds, double odometry_heading);
-  double heading_at(model::DirectedIndex c, double offset) const;  // radians (model/polyline.hpp)
+  void move(Particle& p, double ds, double along_sigma, bool turn_round, double odometry_heading);
+  // Particles to skip before the next one that an event of probability `chance` per particle
+  // hits (geometric): one draw per event instead of one per particle.
+  std::size_t skip_to_next(double chance);
+  double heading_at(model::DirectedIndex c, double offset) const;  // radians, from headings_
   model::Vec2 point_at(model::DirectedIndex c, double offset) const;
   double polyline_length(model::DirectedIndex c) const { return arcs_[c].empty() ? 0.0 : arcs_[c].back(); }
   void resample();
@@ -118,6 +122,9 @@ class ShapeLocalizer {
   const model::Topology& topology_;
   RouteGeneralizer generalizer_;
   std::vector<std::vector<double>> arcs_;       // per directed corridor: arc length at each vertex
+  // Per directed corridor: heading of each segment (index i: from vertex i - 1 to i), what
+  // model::heading_along computes, kept because every particle asks for it at every update.
+  std::vector<std::vector<double>> headings_;
   std::vector<double> spawn_cdf_;               // cumulative corridor length, for uniform spawns
   std::vector<Particle> particles_;
   std::vector<double> weights_;
@@ -130,7 +137,7 @@ class ShapeLocalizer {
   mutable std::vector<model::Vec2> positions_;
   mutable std::vector<double> directions_;
   mutable std::vector<std::uint64_t> keys_;
-  mutable std::vector<std::uint32_t> order_;
+  mutable std::unordered_map<std::uint64_t, double> buckets_;  // weight per (cell, direction) key
   mutable std::vector<char> taken_;
   mutable std::optional<Estimate> cached_;
   mutable bool cache_valid_ = false;
