@@ -10,8 +10,8 @@
 namespace routegraph::localization {
 namespace {
 
-// Which estimate cross_check() reports: the corner engine's unless the shape engine's is more
-// confident (or the corner engine has none).
+// Which estimate cross_check() reports where the engines disagree: the corner engine's unless the
+// shape engine's is more confident (or the corner engine has none).
 bool reports_corners(const std::optional<Estimate>& by_corners, const std::optional<Estimate>& by_shape) {
   return by_corners && (!by_shape || by_corners->confidence >= by_shape->confidence);
 }
@@ -23,8 +23,10 @@ std::optional<Estimate> cross_check(const std::optional<Estimate>& by_corners, c
   if (!by_corners && !by_shape) return std::nullopt;
   const double corners = by_corners ? by_corners->confidence : 0.0;
   const double shape = by_shape ? by_shape->confidence : 0.0;
-  Estimate best = reports_corners(by_corners, by_shape) ? *by_corners : *by_shape;
   const bool agree = by_corners && by_shape && (by_corners->position - by_shape->position).norm() <= agree_m;
+  // Agreeing: the place is the corner engine's, which is the more precise along the corridor
+  // (the shape filter learns the offset only where the path bends) and names the junction.
+  Estimate best = agree || reports_corners(by_corners, by_shape) ? *by_corners : *by_shape;
   best.confidence = agree ? std::max(corners, shape) : std::min({corners, shape, 1.0 - std::max(corners, shape)});
   return best;
 }

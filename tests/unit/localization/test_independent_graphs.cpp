@@ -405,13 +405,16 @@ localization::Estimate estimate_at(double x, double y, double confidence, model:
 }
 }  // namespace
 
-TEST(CrossCheck, AgreeingEnginesGiveTheMoreConfidentEstimate) {
+TEST(CrossCheck, AgreeingEnginesGiveTheCornerEnginesPlaceWithTheHigherConfidence) {
   const auto r = localization::cross_check(estimate_at(10, 0, 0.6, 1), estimate_at(12, 1, 0.8, 2), 3.0);
   ASSERT_TRUE(r);
-  EXPECT_EQ(r->corridor, 2u);
+  EXPECT_EQ(r->corridor, 1u);
+  EXPECT_DOUBLE_EQ(r->position.x(), 10.0);
   EXPECT_DOUBLE_EQ(r->confidence, 0.8);
-  const auto tie = localization::cross_check(estimate_at(10, 0, 0.7, 1), estimate_at(10, 2, 0.7, 2), 3.0);
-  EXPECT_EQ(tie->corridor, 1u);  // the corner engine's on a tie
+  // Not agreeing (4.1 m apart): the more confident one, not confirmed.
+  const auto apart = localization::cross_check(estimate_at(10, 0, 0.6, 1), estimate_at(14, 1, 0.8, 2), 3.0);
+  EXPECT_EQ(apart->corridor, 2u);
+  EXPECT_LE(apart->confidence, 0.5);
 }
 
 TEST(CrossCheck, DisagreeingOrMissingEnginesAreNeverConfident) {

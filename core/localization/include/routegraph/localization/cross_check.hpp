@@ -35,7 +35,8 @@ struct CrossCheckOptions {
 
 /// The combination of two estimates, each possibly missing, as CrossCheckLocalizer::estimate()
 /// makes it; public for tests. Agreeing (both present, positions at most agree_m apart): the
-/// more confident estimate (the corner engine's on a tie) with the higher confidence. Otherwise
+/// corner engine's estimate (its position, corridor and junction: the more precise of the two)
+/// with the higher of the two confidences. Otherwise
 /// the more confident estimate with confidence min(c_corners, c_shape, 1 - max(c_corners,
 /// c_shape)), which is at most 0.5: when the engines point to different places, or one of them
 /// has no estimate yet, at most one can be right and neither is confirmed. nullopt when both
