@@ -79,7 +79,7 @@ int run_assist(const AssistCommandOptions& options, const Context&) {
   assist_options.confident = options.confident;
   assist_options.announce_m = options.announce;
   routing::RouteAssistant assistant(planner, goal.node, assist_options);
-  LiveLocalizer localizer(options.engine, options.confident, topology);
+  localization::EngineLocalizer localizer(engine_named(options.engine), topology, options.confident);
 
   Json events = Json::array();
   double odometer = 0.0;

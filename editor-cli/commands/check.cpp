@@ -59,8 +59,8 @@ Run run(const CheckOptions& options, const model::Topology& topology, const Cont
   }
   Progress progress(context.quiet, "localizing", drive.samples.size());
   Run result;
-  result.trace = run_engine(options.engine, options.confident, topology, drive, 1,
-                            [&](std::size_t d) { progress.update(d); });
+  result.trace = localization::localize_drive(topology, drive, engine_named(options.engine), options.confident, 1,
+                                              [&](std::size_t d) { progress.update(d); });
   progress.finish();
   result.start_t = drive.samples.front().t;
   result.all = score(topology, result.trace, truth, per_sample);

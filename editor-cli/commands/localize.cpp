@@ -40,7 +40,7 @@ std::string svg_of_trace(const model::Graph& graph, const localization::Trace& t
 double rounded(double value, double per) { return std::round(value * per) / per; }
 
 int run_stream(const LocalizeOptions& options, const model::Topology& topology) {
-  LiveLocalizer localizer(options.engine, options.confident, topology);
+  localization::EngineLocalizer localizer(engine_named(options.engine), topology, options.confident);
   drives::ReadOptions read;
   read.skip_bad_lines = options.skip_bad_lines;
   std::string last;
@@ -75,8 +75,8 @@ int run_localize(const LocalizeOptions& options, const Context& context) {
     std::cout << "warning: skipped " << drive.skipped_lines << " malformed line(s) of " << options.drive << '\n';
   }
   Progress progress(context.quiet, "localizing", drive.samples.size());
-  const auto trace = run_engine(options.engine, options.confident, topology, drive, options.every,
-                                [&](std::size_t done) { progress.update(done); });
+  const auto trace = localization::localize_drive(topology, drive, engine_named(options.engine), options.confident,
+                                                  options.every, [&](std::size_t done) { progress.update(done); });
   progress.finish();
   io::OutputSet outputs;  // the trace and its picture, together or not at all
   outputs.stage(options.output, localization::trace_csv(topology, trace));
@@ -134,50 +134,10 @@ void add_engine_option(CLI::App& sub, std::string& engine) {
       ->check(CLI::IsMember({"routeloc", "shape", "crosscheck"}));
 }
 
-LiveLocalizer::LiveLocalizer(const std::string& engine, double confident, const model::Topology& topology) {
-  if (engine == "routeloc") {
-    localization::LocalizerOptions options;
-    options.confident = confident;
-    engine_ = std::make_unique<localization::RouteLocalizer>(topology, options);
-  } else if (engine == "shape") {
-    localization::ShapeOptions options;
-    options.confident = confident;
-    engine_ = std::make_unique<localization::ShapeLocalizer>(topology, options);
-  } else {
-    localization::CrossCheckOptions options;
-    options.confident = confident;
-    engine_ = std::make_unique<localization::CrossCheckLocalizer>(topology, options);
-  }
-}
-
-void LiveLocalizer::add(const drives::Sample& sample) {
-  std::visit([&](auto& engine) { engine->add(sample); }, engine_);
-}
-
-std::optional<localization::Estimate> LiveLocalizer::estimate() const {
-  return std::visit([](const auto& engine) { return engine->estimate(); }, engine_);
-}
-
-std::vector<localization::Estimate> LiveLocalizer::alternatives(std::size_t k) const {
-  return std::visit([&](const auto& engine) { return engine->alternatives(k); }, engine_);
-}
-
-localization::Trace run_engine(const std::string& engine, double confident, const model::Topology& topology,
-                               const drives::Drive& drive, std::size_t every,
-                               const std::function<void(std::size_t)>& progress) {
-  if (engine == "crosscheck") {
-    localization::CrossCheckOptions cross;
-    cross.confident = confident;
-    return localization::localize_drive_cross_checked(topology, drive, cross, every, progress);
-  }
-  if (engine == "shape") {
-    localization::ShapeOptions shape;
-    shape.confident = confident;
-    return localization::localize_drive_by_shape(topology, drive, shape, every, progress);
-  }
-  localization::LocalizerOptions localizer;
-  localizer.confident = confident;
-  return localization::localize_drive(topology, drive, localizer, every, progress);
+localization::Engine engine_named(const std::string& name) {
+  const auto engine = localization::parse_engine(name);
+  if (!engine) throw ContractError("unknown engine '" + name + "'");
+  return *engine;
 }
 
 Json estimate_json(const model::Topology& topology, const localization::Estimate& estimate,

@@ -67,11 +67,11 @@ Trace localize_drive_cross_checked(const model::Topology& topology, const drives
   return run_drive(localizer, options.confident, drive, every, progress);
 }
 
-std::optional<Engine> parse_engine(const std::string& text) {
-  if (text == "routeloc") return Engine::routeloc;
-  if (text == "shape") return Engine::shape;
-  if (text == "crosscheck") return Engine::crosscheck;
-  return std::nullopt;
+Trace localize_drive(const model::Topology& topology, const drives::Drive& drive, Engine engine, double confident,
+                     std::size_t every, const std::function<void(std::size_t)>& progress) {
+  if (drive.samples.empty()) throw ContractError("localize_drive: the drive has no samples");
+  EngineLocalizer localizer(engine, topology, confident);
+  return run_drive(localizer, confident, drive, every, progress);
 }
 
 std::string trace_csv(const model::Topology& topology, const Trace& trace) {

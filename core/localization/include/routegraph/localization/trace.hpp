@@ -9,6 +9,7 @@
 
 #include "routegraph/drives/drive.hpp"
 #include "routegraph/localization/cross_check.hpp"
+#include "routegraph/localization/engine.hpp"
 #include "routegraph/localization/localizer.hpp"
 #include "routegraph/localization/shape_localizer.hpp"
 
@@ -49,11 +50,10 @@ Trace localize_drive_cross_checked(const model::Topology& topology, const drives
                                    const CrossCheckOptions& options, std::size_t every = 1,
                                    const std::function<void(std::size_t)>& progress = {});
 
-/// Which engine `localize` and `check` run: RouteLoc's corner matching (the paper), the
-/// path-shape particle filter, or both checking each other. "routeloc" / "shape" / "crosscheck";
-/// parse_engine: nullopt for other text.
-enum class Engine { routeloc, shape, crosscheck };
-std::optional<Engine> parse_engine(const std::string& text);
+/// The same with the engine chosen by name (engine.hpp) and its default options but
+/// `confident`: what `localize` and `check` run.
+Trace localize_drive(const model::Topology& topology, const drives::Drive& drive, Engine engine, double confident,
+                     std::size_t every = 1, const std::function<void(std::size_t)>& progress = {});
 
 /// The trace as CSV: header `t,x,y,corridor_from,corridor_to,offset,confidence`; x, y in metres
 /// in the graph's local frame (empty while there is no estimate); corridor_from/corridor_to
