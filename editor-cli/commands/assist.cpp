@@ -22,7 +22,7 @@ struct AssistCommandOptions {
   bool json = false, stream = false, skip_bad_lines = false;
   // Corner matching: on the simulated campus detour the cross-checked estimate (which reports
   // the shape filter's corridor where it is the more confident) announced 3 wrong turns for 1.
-  std::string engine = "routeloc";
+  std::string engine = "crosscheck";
 };
 
 const char* kind_name(routing::EventKind kind) {

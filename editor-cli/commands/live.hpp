@@ -26,8 +26,8 @@ void stream_drive(const std::string& drive, const drives::ReadOptions& options,
 Json estimate_json(const model::Topology& topology, const localization::Estimate& estimate,
                    const std::vector<localization::Estimate>& alternatives, double confident);
 
-/// `--engine crosscheck|routeloc|shape` for localize, check (default crosscheck) and assist
-/// (default routeloc); the help text names crosscheck as the default.
+/// `--engine crosscheck|routeloc|shape` for localize, check and assist; the help text names
+/// the default (`engine` as given, crosscheck for all three).
 void add_engine_option(CLI::App& sub, std::string& engine);
 
 /// The engine named by `--engine` (add_engine_option checked the name; ContractError if not one).
