@@ -27,6 +27,10 @@ ShapeLocalizer::ShapeLocalizer(const model::Topology& topology, const ShapeOptio
   if (!(options_.heading_sigma_deg > 0.0)) throw ContractError("shape localizer: heading_sigma_deg must be positive");
   if (!(options_.heading_floor > 0.0 && options_.heading_floor < 1.0))
     throw ContractError("shape localizer: heading_floor must be in (0, 1)");
+  if (options_.kld && !(options_.kld_epsilon > 0.0 && options_.kld_cell_m > 0.0 && options_.kld_sector_deg > 0.0 &&
+                        options_.kld_min_particles >= 10))
+    throw ContractError("shape localizer: kld_epsilon, kld_cell_m and kld_sector_deg must be positive, "
+                        "kld_min_particles at least 10");
   const auto corridors = topology_.corridors();
   arcs_.resize(corridors.size());
   headings_.resize(corridors.size());
@@ -203,24 +207,59 @@ void ShapeLocalizer::update(double ds, double odometry_heading, std::optional<do
   cache_valid_ = false;
 }
 
+void ShapeLocalizer::draw_systematic(std::size_t count, std::vector<Particle>& into) {
+  const std::size_t n = particles_.size();
+  into.clear();
+  into.reserve(count);
+  std::uniform_real_distribution<double> start(0.0, 1.0 / static_cast<double>(count));
+  double u = start(rng_), cumulative = weights_[0];
+  std::size_t i = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double target = u + static_cast<double>(k) / static_cast<double>(count);
+    while (cumulative < target && i + 1 < n) cumulative += weights_[++i];
+    into.push_back(particles_[i]);
+  }
+}
+
+std::size_t ShapeLocalizer::kld_count(const std::vector<Particle>& sample) {
+  const double cell = options_.kld_cell_m;
+  const double sector = options_.kld_sector_deg * kPi / 180.0;
+  bins_.resize(sample.size());
+  for (std::size_t i = 0; i < sample.size(); ++i) {
+    const Particle& p = sample[i];
+    const model::Vec2 at = point_at(p.corridor, p.offset);
+    const auto ix = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(at.x() / cell)) & 0xffffff);
+    const auto iy = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(at.y() / cell)) & 0xffffff);
+    const auto is = static_cast<std::uint64_t>(
+        static_cast<std::int64_t>(std::floor((heading_at(p.corridor, p.offset) + kPi) / sector)) & 0xffff);
+    bins_[i] = (ix << 40) | (iy << 16) | is;
+  }
+  std::sort(bins_.begin(), bins_.end());
+  const auto k = static_cast<double>(std::unique(bins_.begin(), bins_.end()) - bins_.begin());
+  if (k < 2.0) return options_.kld_min_particles;
+  // Fox's bound: the chi-square quantile through the Wilson-Hilferty approximation.
+  const double a = 2.0 / (9.0 * (k - 1.0));
+  const double cube = 1.0 - a + std::sqrt(a) * options_.kld_z;
+  const double n = (k - 1.0) / (2.0 * options_.kld_epsilon) * cube * cube * cube;
+  return n >= static_cast<double>(std::numeric_limits<std::size_t>::max() / 2) ? std::numeric_limits<std::size_t>::max() / 2
+                                                                              : static_cast<std::size_t>(std::ceil(n));
+}
+
 void ShapeLocalizer::resample() {
   double squares = 0.0;
   for (double w : weights_) squares += w * w;
   const double effective = 1.0 / squares;
   if (effective > 0.5 * static_cast<double>(particles_.size())) return;
-  const std::size_t n = particles_.size();
-  std::vector<Particle> next;
-  next.reserve(n);
-  std::uniform_real_distribution<double> start(0.0, 1.0 / static_cast<double>(n));
-  double u = start(rng_), cumulative = weights_[0];
-  std::size_t i = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double target = u + static_cast<double>(k) / static_cast<double>(n);
-    while (cumulative < target && i + 1 < n) cumulative += weights_[++i];
-    next.push_back(particles_[i]);
+  std::size_t count = particles_.size();
+  draw_systematic(count, drawn_);
+  if (options_.kld) {
+    const std::size_t ceiling = options_.particles;
+    const std::size_t floor = std::min(options_.kld_min_particles, ceiling);
+    count = std::clamp(kld_count(drawn_), floor, ceiling);
+    if (count != particles_.size()) draw_systematic(count, drawn_);
   }
-  particles_.swap(next);
-  std::fill(weights_.begin(), weights_.end(), 1.0 / static_cast<double>(n));
+  particles_.swap(drawn_);
+  weights_.assign(count, 1.0 / static_cast<double>(count));
 }
 
 void ShapeLocalizer::add(const drives::Sample& sample) {
@@ -233,6 +272,13 @@ void ShapeLocalizer::add(const drives::Sample& sample) {
     update(pending_m_, sample.theta, free_width);
     pending_m_ = 0.0;
   }
+}
+
+double ShapeLocalizer::place_confidence(double share, double fit) const {
+  // A place whose particles follow the drive badly is not trusted fully, and none while the
+  // graph as a whole does not explain the drive: the robot must know when it does not know.
+  const double fit_factor = options_.fit_good > 0.0 ? std::min(1.0, fit / options_.fit_good) : 1.0;
+  return std::clamp(share * fit_factor * (1.0 - unexplained_), 0.0, 1.0);
 }
 
 std::optional<Estimate> ShapeLocalizer::estimate() const {
@@ -324,10 +370,7 @@ std::vector<Estimate> ShapeLocalizer::alternatives(std::size_t k) const {
     }
     e.offset = on > 0.0 ? offset / on : 0.0;
     e.junction = model::kNone;
-    // A place whose particles follow the drive badly is not trusted fully, and none while the
-    // graph as a whole does not explain the drive: the robot must know when it does not know.
-    const double fit_factor = options_.fit_good > 0.0 ? std::min(1.0, fit / options_.fit_good) : 1.0;
-    e.confidence = std::clamp(share * fit_factor * (1.0 - unexplained_), 0.0, 1.0);
+    e.confidence = place_confidence(share, fit);
     places.push_back(e);
   }
   return places;

@@ -73,6 +73,19 @@ struct ShapeOptions {
   double width_mismatch_per_m = 0.85;
   double width_over = 1.5;
   double width_slack_m = 1.0;
+  /// KLD sampling (Fox, "Adapting the sample size in particle filters through KLD-sampling",
+  /// IJRR 2003): at every resampling the number of particles becomes what bounds the error of
+  /// the particle approximation by kld_epsilon (K-L divergence) with probability of the normal
+  /// quantile kld_z, counted over bins of kld_cell_m x kld_cell_m and kld_sector_deg of
+  /// direction; at least kld_min_particles, at most `particles` (the start's count). A filter
+  /// that has found its place keeps a few thousand particles instead of tens of thousands.
+  /// false: always `particles`.
+  bool kld = true;
+  double kld_epsilon = 0.05;
+  double kld_z = 2.326;  // 99 %
+  double kld_cell_m = 2.0;
+  double kld_sector_deg = 30.0;
+  std::size_t kld_min_particles = 5000;
   std::uint64_t seed = 1;
 };
 
@@ -84,7 +97,7 @@ class ShapeLocalizer {
                           const GeneralizerOptions& generalizer = {});
 
   /// Feeds the next odometry sample (time order). Cost: one update of every particle per
-  /// step_m driven.
+  /// step_m driven (particle_count() changes with KLD sampling).
   void add(const drives::Sample& sample);
   /// Best estimate now; nullopt before the robot has moved one step.
   std::optional<Estimate> estimate() const;
@@ -117,6 +130,12 @@ class ShapeLocalizer {
   model::Vec2 point_at(model::DirectedIndex c, double offset) const;
   double polyline_length(model::DirectedIndex c) const { return arcs_[c].empty() ? 0.0 : arcs_[c].back(); }
   void resample();
+  // Confidence of a place holding `share` of the belief with mean fit `fit`.
+  double place_confidence(double share, double fit) const;
+  // Systematic resampling of the weighted particles into `count` equally weighted ones.
+  void draw_systematic(std::size_t count, std::vector<Particle>& into);
+  // KLD sampling's particle count for the bins that `sample` occupies.
+  std::size_t kld_count(const std::vector<Particle>& sample);
 
   ShapeOptions options_;
   const model::Topology& topology_;
@@ -138,6 +157,8 @@ class ShapeLocalizer {
   mutable std::vector<double> directions_;
   mutable std::vector<std::uint64_t> keys_;
   mutable std::unordered_map<std::uint64_t, double> buckets_;  // weight per (cell, direction) key
+  std::vector<Particle> drawn_;                                 // resampling's buffer
+  std::vector<std::uint64_t> bins_;                             // KLD sampling's bin keys
   mutable std::vector<char> taken_;
   mutable std::optional<Estimate> cached_;
   mutable bool cache_valid_ = false;
