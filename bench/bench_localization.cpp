@@ -1,4 +1,4 @@
-// Benchmarks of the RouteLoc localizer: samples per second on recorded and simulated drives,
+// Benchmarks of the localization engines: samples per second on recorded and simulated drives,
 // time per corner update against the number of junctions (synthetic grids), and memory per
 // junction (Topology + localizer state, from glibc mallinfo2 deltas).
 //
@@ -19,6 +19,7 @@
 #include "grid.hpp"
 #include "routegraph/drives/reader.hpp"
 #include "routegraph/io/formats.hpp"
+#include "routegraph/localization/engine.hpp"
 #include "routegraph/localization/localizer.hpp"
 #include "routegraph/model/topology.hpp"
 #include "routegraph/simulation/simulate.hpp"
@@ -145,6 +146,62 @@ void BM_LocalizeSimulatedCampus(benchmark::State& state) {
 }
 BENCHMARK(BM_LocalizeSimulatedCampus)->ArgName("estimate")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+// The three engines (`--engine`) on recorded drives of the buildings themselves, estimate()
+// after every sample as `localize` and `check` do: the MIT CSAIL raw b21 log on graphs/csail.rgx
+// and the Freiburg campus corrected log (exact odometry) on the graph drawn by hand,
+// graphs/freiburg-campus-authored.rgx. x_realtime: seconds of drive per second of CPU.
+const Scenario& recorded(const std::string& graph, const std::string& drive) {
+  static std::map<std::string, std::unique_ptr<Scenario>> cache;
+  auto& slot = cache[graph + drive];
+  if (!slot) {
+    slot = std::make_unique<Scenario>();
+    const auto graph_path = std::filesystem::path(ROUTEGRAPH_SOURCE_DIR) / "graphs" / graph;
+    const auto drive_path = std::filesystem::path(ROUTEGRAPH_SHARED_DATA) / "drives" / drive;
+    for (const auto& path : {graph_path, drive_path})
+      if (!std::filesystem::exists(path)) slot->skip = "missing " + path.string();
+    if (slot->skip.empty()) {
+      slot->graph = routegraph::io::read_graph(graph_path);
+      slot->topology = std::make_unique<model::Topology>(slot->graph);
+      slot->drive = drives::read_drive(drive_path);
+    }
+  }
+  return *slot;
+}
+
+void engine_on_drive(benchmark::State& state, const Scenario& scenario) {
+  if (!scenario.skip.empty()) {
+    state.SkipWithError(scenario.skip.c_str());
+    return;
+  }
+  const auto engine = static_cast<localization::Engine>(state.range(0));
+  std::size_t localized = 0;
+  for (auto _ : state) {
+    localization::EngineLocalizer localizer(engine, *scenario.topology);
+    localized = 0;
+    for (const drives::Sample& sample : scenario.drive.samples) {
+      localizer.add(sample);
+      const auto estimate = localizer.estimate();
+      if (estimate && estimate->confidence >= localizer.confident()) ++localized;
+      benchmark::DoNotOptimize(estimate);
+    }
+  }
+  const auto& samples = scenario.drive.samples;
+  state.SetLabel(localization::engine_name(engine));
+  state.counters["samples"] = static_cast<double>(samples.size());
+  state.counters["localized_samples"] = static_cast<double>(localized);
+  state.counters["x_realtime"] = benchmark::Counter(
+      (samples.back().t - samples.front().t) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_EngineMitCsail(benchmark::State& state) {
+  engine_on_drive(state, recorded("csail.rgx", "mit-csail.clf"));
+}
+BENCHMARK(BM_EngineMitCsail)->ArgName("engine")->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+void BM_EngineFreiburgCampusAuthored(benchmark::State& state) {
+  engine_on_drive(state, recorded("freiburg-campus-authored.rgx", "freiburg-campus-corrected.log.gz"));
+}
+BENCHMARK(BM_EngineFreiburgCampusAuthored)->ArgName("engine")->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // One iteration = one corner update: the add() whose sample makes the generalizer confirm a
 // corner and the localizer propagate its belief over the junctions. Only that call is timed
