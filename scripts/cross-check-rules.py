@@ -35,6 +35,8 @@ def estimate_right(row):
     """Right whatever its confidence (the rows' `right` needs the engine's own threshold)."""
     if not has(row):
         return False
+    if "estimate_right" in row:  # rows files of `check` since 2026-12-25 (session 9)
+        return row["estimate_right"] == "1"
     if row["right"] == "1" or float(row["error_m"]) <= 3.0:
         return True
     return row["true_corridor_from"] != "" and (row["true_corridor_from"], row["true_corridor_to"]) == (

@@ -235,7 +235,7 @@ namespace routegraph::evaluation {
 std::string rows_csv(const model::Topology& topology, const localization::Trace& trace, const Evaluation& evaluation) {
   std::string out =
       "t,true_x,true_y,true_corridor_from,true_corridor_to,x,y,corridor_from,corridor_to,offset,confidence,localized,"
-      "right,error_m,along_m,across_m,true_distance_m\n";
+      "right,error_m,along_m,across_m,true_distance_m,estimate_right\n";
   const auto corridor = [&](model::DirectedIndex d) {
     if (d == model::kNone) return std::string(",");
     const model::DirectedCorridor& c = topology.corridor(d);
@@ -261,7 +261,7 @@ std::string rows_csv(const model::Topology& topology, const localization::Trace&
       out += ",,,,,0.0000,0,0,,";
     }
     out += number(row.along, "%.3f") + "," + number(row.across, "%.3f") + "," + number(row.true_distance_m, "%.3f") +
-           "\n";
+           (row.estimate_right ? ",1\n" : ",0\n");
   }
   return out;
 }
