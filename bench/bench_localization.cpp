@@ -149,7 +149,8 @@ BENCHMARK(BM_LocalizeSimulatedCampus)->ArgName("estimate")->Arg(0)->Arg(1)->Unit
 // The three engines (`--engine`) on recorded drives of the buildings themselves, estimate()
 // after every sample as `localize` and `check` do: the MIT CSAIL raw b21 log on graphs/csail.rgx
 // and the Freiburg campus corrected log (exact odometry) on the graph drawn by hand,
-// graphs/freiburg-campus-authored.rgx. x_realtime: seconds of drive per second of CPU.
+// graphs/freiburg-campus-authored.rgx. x_realtime: seconds of drive per second of CPU (drive_s:
+// the drive's duration).
 const Scenario& recorded(const std::string& graph, const std::string& drive) {
   static std::map<std::string, std::unique_ptr<Scenario>> cache;
   auto& slot = cache[graph + drive];
@@ -189,8 +190,13 @@ void engine_on_drive(benchmark::State& state, const Scenario& scenario) {
   state.SetLabel(localization::engine_name(engine));
   state.counters["samples"] = static_cast<double>(samples.size());
   state.counters["localized_samples"] = static_cast<double>(localized);
-  state.counters["x_realtime"] = benchmark::Counter(
-      (samples.back().t - samples.front().t) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  // The corrected logs' timestamps may all be 0 (the Freiburg campus): then the drive counts as
+  // sampled at the paper's 31.25 Hz, as the other benchmarks here do.
+  const double recorded = samples.back().t - samples.front().t;
+  const double seconds = recorded > 0.0 ? recorded : static_cast<double>(samples.size()) / kRobotRateHz;
+  state.counters["drive_s"] = seconds;
+  state.counters["x_realtime"] =
+      benchmark::Counter(seconds * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_EngineMitCsail(benchmark::State& state) {
