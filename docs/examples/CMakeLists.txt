@@ -4,7 +4,7 @@ foreach(source ${examples})
   get_filename_component(name ${source} NAME_WE)
   add_executable(example_${name} ${source})
   target_link_libraries(example_${name} PRIVATE routegraph::io routegraph::validation routegraph::geo routegraph::model
-                        routegraph::importers_registry)
+                        routegraph::importers_registry routegraph::localization routegraph::simulation)
   # Default input of the examples that read a graph (an argument overrides it).
   target_compile_definitions(example_${name} PRIVATE ROUTEGRAPH_EXAMPLE_GRAPH="${PROJECT_SOURCE_DIR}/graphs/office-floor.rgx"
                              ROUTEGRAPH_EXAMPLE_OSM="${PROJECT_SOURCE_DIR}/tests/cli/import/okay-osm-campus-paths/paths.osm")
