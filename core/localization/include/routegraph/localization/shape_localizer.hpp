@@ -77,9 +77,11 @@ struct ShapeOptions {
   /// IJRR 2003): at every resampling the number of particles becomes what bounds the error of
   /// the particle approximation by kld_epsilon (K-L divergence) with probability of the normal
   /// quantile kld_z, counted over bins of kld_cell_m x kld_cell_m and kld_sector_deg of
-  /// direction; at least kld_min_particles, at most `particles` (the start's count). A filter
-  /// that has found its place keeps a few thousand particles instead of tens of thousands.
-  /// false: always `particles`.
+  /// direction; at least kld_min_particles (or `particles` if that is fewer), at most
+  /// `particles` (the start's count). A filter that has found its place keeps 5,000 particles
+  /// instead of up to 50,000; fewer than 5,000 kept too few places alive on the campus
+  /// (docs/localization.md). false: always `particles`. Throws ContractError at construction
+  /// for kld_epsilon, kld_cell_m or kld_sector_deg not positive, or kld_min_particles below 10.
   bool kld = true;
   double kld_epsilon = 0.05;
   double kld_z = 2.326;  // 99 %
