@@ -51,18 +51,28 @@ std::optional<Estimate> CrossCheckLocalizer::estimate() const {
 std::vector<Estimate> CrossCheckLocalizer::alternatives(std::size_t k) const {
   std::vector<Estimate> result;
   if (k == 0) return result;
-  const auto by_corners = corners_.estimate();
-  const auto by_shape = shape_.estimate();
-  const auto best = cross_check(by_corners, by_shape, options_.agree_m);
+  const auto best = estimate();
   if (!best) return result;
   result.push_back(*best);
-  // The engine not reported, where it points elsewhere: a place the robot may be at instead.
-  const auto& other = reports_corners(by_corners, by_shape) ? by_shape : by_corners;
-  if (k > 1 && other && (other->position - best->position).norm() > options_.agree_m) {
-    Estimate alternative = *other;
-    alternative.confidence = std::min(other->confidence, 1.0 - std::max(best->confidence, other->confidence));
-    result.push_back(alternative);
+  if (k == 1) return result;
+  // Places either engine holds elsewhere: the other engine does not confirm them, so each is
+  // bounded as an unconfirmed estimate is (cross_check()).
+  std::vector<Estimate> candidates = corners_.alternatives(k);
+  const std::vector<Estimate> by_shape = shape_.alternatives(k);
+  candidates.insert(candidates.end(), by_shape.begin(), by_shape.end());
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Estimate& a, const Estimate& b) { return a.confidence > b.confidence; });
+  for (Estimate candidate : candidates) {
+    if (result.size() == k) break;
+    const bool elsewhere = std::none_of(result.begin(), result.end(), [&](const Estimate& e) {
+      return (e.position - candidate.position).norm() <= options_.agree_m;
+    });
+    if (!elsewhere) continue;
+    candidate.confidence = std::min(candidate.confidence, 1.0 - std::max(best->confidence, candidate.confidence));
+    result.push_back(candidate);
   }
+  std::stable_sort(result.begin() + 1, result.end(),
+                   [](const Estimate& a, const Estimate& b) { return a.confidence > b.confidence; });
   return result;
 }
 

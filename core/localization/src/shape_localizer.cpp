@@ -62,6 +62,7 @@ void ShapeLocalizer::reset() {
   updates_ = 0;
   unexplained_ = options_.unexplained_min;
   cache_valid_ = false;
+  alternatives_valid_ = false;
 }
 
 double ShapeLocalizer::heading_at(model::DirectedIndex c, double offset) const {
@@ -205,6 +206,7 @@ void ShapeLocalizer::update(double ds, double odometry_heading, std::optional<do
   const double total = std::accumulate(weights_.begin(), weights_.end(), 0.0);
   for (double& weight : weights_) weight /= total;
   cache_valid_ = false;
+  alternatives_valid_ = false;
 }
 
 void ShapeLocalizer::draw_systematic(std::size_t count, std::vector<Particle>& into) {
@@ -292,6 +294,16 @@ std::optional<Estimate> ShapeLocalizer::estimate() const {
 }
 
 std::vector<Estimate> ShapeLocalizer::alternatives(std::size_t k) const {
+  // The places are found greedily, best first, so the first k of a longer list are the same.
+  if (!alternatives_valid_ || alternatives_k_ < k) {
+    alternatives_ = find_places(k);
+    alternatives_k_ = k;
+    alternatives_valid_ = true;
+  }
+  return {alternatives_.begin(), alternatives_.begin() + static_cast<std::ptrdiff_t>(std::min(k, alternatives_.size()))};
+}
+
+std::vector<Estimate> ShapeLocalizer::find_places(std::size_t k) const {
   std::vector<Estimate> places;
   if (updates_ == 0 || k == 0) return places;
   const double cell = options_.same_place_m;

@@ -477,3 +477,37 @@ TEST(CrossCheck, AGentlyCurvingOutdoorPathIsNeverConfidentlyWrong) {
     EXPECT_LE(r.confident_wrong, 0.05) << "seed " << seed;
   }
 }
+
+// What `localize --stream` lists: the cross-checked estimate first, then places either engine
+// holds elsewhere, never confirmed, best first, no two within agree_m.
+TEST(CrossCheck, AlternativesAreDistinctUnconfirmedPlacesBestFirst) {
+  const model::Topology topology(floor_plan());
+  const auto sim = drive_on(topology, 300.0, 2);
+  localization::CrossCheckLocalizer localizer(topology);
+  std::size_t lists = 0, longer = 0;
+  for (std::size_t i = 0; i < sim.drive.samples.size(); ++i) {
+    localizer.add(sim.drive.samples[i]);
+    if (i % 50 != 0) continue;
+    const auto best = localizer.estimate();
+    const auto places = localizer.alternatives(3);
+    if (!best) {
+      EXPECT_TRUE(places.empty());
+      continue;
+    }
+    ++lists;
+    ASSERT_FALSE(places.empty());
+    ASSERT_LE(places.size(), 3u);
+    EXPECT_EQ(places.front().position, best->position);
+    EXPECT_DOUBLE_EQ(places.front().confidence, best->confidence);
+    longer += places.size() > 2;
+    for (std::size_t a = 1; a < places.size(); ++a) {
+      EXPECT_LE(places[a].confidence, 0.5);
+      EXPECT_LE(places[a].confidence, places[a - 1].confidence + (a == 1 ? 1.0 : 0.0));
+      for (std::size_t b = 0; b < a; ++b)
+        EXPECT_GT((places[a].position - places[b].position).norm(), localizer.options().agree_m);
+    }
+    EXPECT_EQ(localizer.alternatives(1).size(), 1u);
+  }
+  EXPECT_GT(lists, 100u);
+  EXPECT_GT(longer, 0u);  // more than the two engines' best places
+}

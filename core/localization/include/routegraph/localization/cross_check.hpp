@@ -54,8 +54,9 @@ class CrossCheckLocalizer {
   void add(const drives::Sample& sample);
   /// cross_check() of the two engines' estimates now; nullopt before either has one.
   std::optional<Estimate> estimate() const;
-  /// estimate() first, then the other engine's estimate where it points elsewhere (with the
-  /// same confidence rule); at most k (0 gives none).
+  /// estimate() first, then the places either engine's alternatives() hold more than agree_m
+  /// from the places already listed, each with confidence min(c, 1 - max(c, c_best)) (not
+  /// confirmed by the other engine, so at most 0.5), best first; at most k (0 gives none).
   std::vector<Estimate> alternatives(std::size_t k) const;
   /// Both engines back to the uniform belief.
   void reset();

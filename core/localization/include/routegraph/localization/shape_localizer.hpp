@@ -164,6 +164,11 @@ class ShapeLocalizer {
   mutable std::vector<char> taken_;
   mutable std::optional<Estimate> cached_;
   mutable bool cache_valid_ = false;
+  // alternatives() of the last update, for the largest k asked since.
+  std::vector<Estimate> find_places(std::size_t k) const;
+  mutable std::vector<Estimate> alternatives_;
+  mutable std::size_t alternatives_k_ = 0;
+  mutable bool alternatives_valid_ = false;
 };
 
 }  // namespace routegraph::localization
