@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "routegraph/importers/registry/option_text.hpp"
 #include "routegraph/io/formats.hpp"
@@ -67,8 +68,8 @@ model::Graph load_graph(const std::filesystem::path& path) { return io::read_gra
 int save_edited(const model::Graph& graph, const OutputTarget& target, const Context& context,
                 const std::string& summary, io::OutputSet* outputs, const validation::Report* validated) {
   const std::string destination = target.in_place ? target.graph : target.output;
-  const validation::Report report = validated ? validation::Report{} : validation::validate(graph);
-  const validation::Report& checked = validated ? *validated : report;
+  std::optional<validation::Report> own;  // validated here unless the caller already did
+  const validation::Report& checked = validated ? *validated : own.emplace(validation::validate(graph));
   if (checked.has_errors()) {
     std::vector<validation::Issue> errors;
     std::copy_if(checked.issues.begin(), checked.issues.end(), std::back_inserter(errors),

@@ -61,7 +61,6 @@ void ShapeLocalizer::reset() {
   pending_m_ = 0.0;
   updates_ = 0;
   unexplained_ = options_.unexplained_min;
-  cache_valid_ = false;
   alternatives_valid_ = false;
 }
 
@@ -205,7 +204,6 @@ void ShapeLocalizer::update(double ds, double odometry_heading, std::optional<do
   }
   const double total = std::accumulate(weights_.begin(), weights_.end(), 0.0);
   for (double& weight : weights_) weight /= total;
-  cache_valid_ = false;
   alternatives_valid_ = false;
 }
 
@@ -283,24 +281,27 @@ double ShapeLocalizer::place_confidence(double share, double fit) const {
   return std::clamp(share * fit_factor * (1.0 - unexplained_), 0.0, 1.0);
 }
 
-std::optional<Estimate> ShapeLocalizer::estimate() const {
-  if (updates_ == 0) return std::nullopt;
-  if (!cache_valid_) {
-    auto best = alternatives(1);
-    cached_ = best.front();
-    cache_valid_ = true;
-  }
-  return cached_;
-}
-
-std::vector<Estimate> ShapeLocalizer::alternatives(std::size_t k) const {
+const std::vector<Estimate>& ShapeLocalizer::places(std::size_t k) const {
   // The places are found greedily, best first, so the first k of a longer list are the same.
   if (!alternatives_valid_ || alternatives_k_ < k) {
     alternatives_ = find_places(k);
     alternatives_k_ = k;
     alternatives_valid_ = true;
   }
-  return {alternatives_.begin(), alternatives_.begin() + static_cast<std::ptrdiff_t>(std::min(k, alternatives_.size()))};
+  return alternatives_;
+}
+
+std::optional<Estimate> ShapeLocalizer::estimate() const {
+  if (updates_ == 0) return std::nullopt;
+  const auto& best = places(1);
+  if (best.empty()) return std::nullopt;
+  return best.front();
+}
+
+std::vector<Estimate> ShapeLocalizer::alternatives(std::size_t k) const {
+  if (updates_ == 0 || k == 0) return {};
+  const auto& found = places(k);
+  return {found.begin(), found.begin() + static_cast<std::ptrdiff_t>(std::min(k, found.size()))};
 }
 
 std::vector<Estimate> ShapeLocalizer::find_places(std::size_t k) const {

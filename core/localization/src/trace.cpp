@@ -52,21 +52,6 @@ Trace localize_drive(const model::Topology& topology, const drives::Drive& drive
   return run_drive(localizer, options.confident, drive, every, progress);
 }
 
-Trace localize_drive_by_shape(const model::Topology& topology, const drives::Drive& drive, const ShapeOptions& options,
-                     std::size_t every, const std::function<void(std::size_t)>& progress) {
-  if (drive.samples.empty()) throw ContractError("localize_drive: the drive has no samples");
-  ShapeLocalizer localizer(topology, options);
-  return run_drive(localizer, options.confident, drive, every, progress);
-}
-
-Trace localize_drive_cross_checked(const model::Topology& topology, const drives::Drive& drive,
-                                   const CrossCheckOptions& options, std::size_t every,
-                                   const std::function<void(std::size_t)>& progress) {
-  if (drive.samples.empty()) throw ContractError("localize_drive: the drive has no samples");
-  CrossCheckLocalizer localizer(topology, options);
-  return run_drive(localizer, options.confident, drive, every, progress);
-}
-
 Trace localize_drive(const model::Topology& topology, const drives::Drive& drive, Engine engine, double confident,
                      std::size_t every, const std::function<void(std::size_t)>& progress) {
   if (drive.samples.empty()) throw ContractError("localize_drive: the drive has no samples");

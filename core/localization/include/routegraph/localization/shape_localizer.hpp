@@ -162,10 +162,9 @@ class ShapeLocalizer {
   std::vector<Particle> drawn_;                                 // resampling's buffer
   std::vector<std::uint64_t> bins_;                             // KLD sampling's bin keys
   mutable std::vector<char> taken_;
-  mutable std::optional<Estimate> cached_;
-  mutable bool cache_valid_ = false;
-  // alternatives() of the last update, for the largest k asked since.
+  // The places of the last update (estimate() is the first), for the largest k asked since.
   std::vector<Estimate> find_places(std::size_t k) const;
+  const std::vector<Estimate>& places(std::size_t k) const;  // find_places, kept per update
   mutable std::vector<Estimate> alternatives_;
   mutable std::size_t alternatives_k_ = 0;
   mutable bool alternatives_valid_ = false;

@@ -8,10 +8,8 @@
 #include <vector>
 
 #include "routegraph/drives/drive.hpp"
-#include "routegraph/localization/cross_check.hpp"
 #include "routegraph/localization/engine.hpp"
 #include "routegraph/localization/localizer.hpp"
-#include "routegraph/localization/shape_localizer.hpp"
 
 namespace routegraph::localization {
 
@@ -38,17 +36,6 @@ struct Trace {
 /// ContractError for every == 0 or an empty drive.
 Trace localize_drive(const model::Topology& topology, const drives::Drive& drive, const LocalizerOptions& options,
                      std::size_t every = 1, const std::function<void(std::size_t)>& progress = {});
-
-/// The same with the path-shape engine (shape_localizer.hpp); `localized` is confidence >=
-/// options.confident. The generalizer runs beside it for the trace's corners.
-Trace localize_drive_by_shape(const model::Topology& topology, const drives::Drive& drive, const ShapeOptions& options,
-                              std::size_t every = 1, const std::function<void(std::size_t)>& progress = {});
-
-/// The same with both engines, localized only where they agree (cross_check.hpp); `localized`
-/// is confidence >= options.confident. The trace's corners are the corner engine's.
-Trace localize_drive_cross_checked(const model::Topology& topology, const drives::Drive& drive,
-                                   const CrossCheckOptions& options, std::size_t every = 1,
-                                   const std::function<void(std::size_t)>& progress = {});
 
 /// The same with the engine chosen by name (engine.hpp) and its default options but
 /// `confident`: what `localize` and `check` run.
