@@ -147,9 +147,9 @@ void BM_LocalizeSimulatedCampus(benchmark::State& state) {
 BENCHMARK(BM_LocalizeSimulatedCampus)->ArgName("estimate")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The three engines (`--engine`) on recorded drives of the buildings themselves, estimate()
-// after every sample as `localize` and `check` do: the MIT CSAIL raw b21 log on graphs/csail.rgx
-// and the Freiburg campus corrected log (exact odometry) on the graph drawn by hand,
-// graphs/freiburg-campus-authored.rgx. x_realtime: seconds of drive per second of CPU (drive_s:
+// after every sample as `localize` and `check` do, on graphs drawn by hand (not made from these
+// drives): the MIT CSAIL raw b21 log on graphs/csail-authored.rgx and the Freiburg campus
+// corrected log (exact odometry) on graphs/freiburg-campus-authored.rgx. x_realtime: seconds of drive per second of CPU (drive_s:
 // the drive's duration).
 const Scenario& recorded(const std::string& graph, const std::string& drive) {
   static std::map<std::string, std::unique_ptr<Scenario>> cache;
@@ -200,7 +200,7 @@ void engine_on_drive(benchmark::State& state, const Scenario& scenario) {
 }
 
 void BM_EngineMitCsail(benchmark::State& state) {
-  engine_on_drive(state, recorded("csail.rgx", "mit-csail.clf"));
+  engine_on_drive(state, recorded("csail-authored.rgx", "mit-csail.clf"));
 }
 BENCHMARK(BM_EngineMitCsail)->ArgName("engine")->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
