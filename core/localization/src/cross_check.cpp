@@ -24,8 +24,8 @@ std::optional<Estimate> cross_check(const std::optional<Estimate>& by_corners, c
   const double corners = by_corners ? by_corners->confidence : 0.0;
   const double shape = by_shape ? by_shape->confidence : 0.0;
   const bool agree = by_corners && by_shape && (by_corners->position - by_shape->position).norm() <= agree_m;
-  // Agreeing: the place is the corner engine's, which is the more precise along the corridor
-  // (the shape filter learns the offset only where the path bends) and names the junction.
+  // Agreeing: the place is the corner engine's, which names the junction it came through (what
+  // the route assistant needs); docs/localization.md has how precise each is.
   Estimate best = agree || reports_corners(by_corners, by_shape) ? *by_corners : *by_shape;
   best.confidence = agree ? std::max(corners, shape) : std::min({corners, shape, 1.0 - std::max(corners, shape)});
   return best;

@@ -35,7 +35,7 @@ struct CrossCheckOptions {
 
 /// The combination of two estimates, each possibly missing, as CrossCheckLocalizer::estimate()
 /// makes it; public for tests. Agreeing (both present, positions at most agree_m apart): the
-/// corner engine's estimate (its position, corridor and junction: the more precise of the two)
+/// corner engine's estimate (its position, corridor and junction)
 /// with the higher of the two confidences. Otherwise
 /// the more confident estimate with confidence min(c_corners, c_shape, 1 - max(c_corners,
 /// c_shape)), which is at most 0.5: when the engines point to different places, or one of them
