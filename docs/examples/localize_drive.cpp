@@ -3,6 +3,8 @@
 // 300 m is simulated on the graph with odometry error (simulation::simulate), its samples are
 // fed to localization::EngineLocalizer one at a time, and the program prints when the estimate
 // first became confident and how far it was then, and at the end, from the simulated truth.
+// A drive simulated on the very graph it is localized on shows the API, not how well the engine
+// does on a real building (docs/evaluation.md, "Independent graphs", has that).
 //
 // Usage: example_localize_drive [graph-file [engine]]   (default: graphs/office-floor.rgx of the
 //        source tree; engine crosscheck, routeloc or shape). Exit 0 when the drive was
