@@ -2,10 +2,10 @@
 // vertices, shared by overlapping lines), chains between junction vertices, and their
 // straightening at bends and by Douglas-Peucker.
 #include <algorithm>
-#include <unordered_map>
 
 #include "internal.hpp"
 #include "routegraph/geometry/intersect.hpp"
+#include "routegraph/model/flat_index_map.hpp"
 #include "routegraph/model/simplify.hpp"
 
 namespace routegraph::importers::detail {
@@ -56,20 +56,20 @@ std::vector<Edge> make_edges(const std::vector<CleanLine>& lines, const Noded& n
   for (const OverlapSpans& overlap : noded.overlaps) steps += overlap.vertices.size() - 1;
   std::vector<Edge> edges;
   edges.reserve(steps);
-  std::unordered_map<std::uint64_t, std::uint32_t> index;
-  index.reserve(steps);
+  model::FlatIndexMap index(steps);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // (edge, line)
   pairs.reserve(steps);
   // What a line (or a carrier's spans) gives the edge u - v: `piece` drawn from u to v.
   auto add = [&](std::uint32_t u, std::uint32_t v, const Attributes& piece) -> std::uint32_t {
     const std::uint64_t key = (std::uint64_t(std::min(u, v)) << 32) | std::max(u, v);
-    auto [it, added] = index.try_emplace(key, static_cast<std::uint32_t>(edges.size()));
+    const auto [at, added] = index.try_emplace(key, static_cast<std::uint32_t>(edges.size()));
+    const std::uint32_t e = at;
     if (added) {
       Edge edge{u, v, {}};
       edge.attributes.forward = edge.attributes.backward = false;
       edges.push_back(edge);
     }
-    Edge& edge = edges[it->second];
+    Edge& edge = edges[e];
     Attributes& attributes = edge.attributes;
     if (u == edge.a ? piece.forward : piece.backward) attributes.forward = true;
     if (u == edge.a ? piece.backward : piece.forward) attributes.backward = true;
@@ -77,7 +77,7 @@ std::vector<Edge> make_edges(const std::vector<CleanLine>& lines, const Noded& n
     if (!attributes.name) attributes.name = piece.name;
     if (!attributes.level) attributes.level = piece.level;
     attributes.layer = piece.layer;  // pieces of one edge share their vertices, hence their layer
-    return it->second;
+    return e;
   };
   for (std::uint32_t l = 0; l < lines.size(); ++l) {
     const auto& sequence = noded.sequences[l];
@@ -100,7 +100,7 @@ std::vector<Edge> make_edges(const std::vector<CleanLine>& lines, const Noded& n
     const std::vector<Attributes> pieces = piece_attributes(overlap, lines);
     for (std::size_t i = 0; i < pieces.size(); ++i) piece_edges[o].push_back(add(overlap.vertices[i], overlap.vertices[i + 1], pieces[i]));
   }
-  std::unordered_map<std::uint64_t, std::uint32_t>().swap(index);
+  index.clear();
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   edge_lines.offsets.assign(edges.size() + 1, 0);

@@ -8,6 +8,7 @@
 
 #include "internal.hpp"
 #include "routegraph/model/disjoint_sets.hpp"
+#include "routegraph/model/flat_index_map.hpp"
 #include "routegraph/geometry/intersect.hpp"
 #include "spatial_grid.hpp"
 
@@ -279,14 +280,14 @@ void dissolve_straight_nodes(WorkGraph& graph, double bend_threshold_deg, double
 }
 
 void merge_duplicates(WorkGraph& graph) {
-  std::unordered_map<std::uint64_t, std::uint32_t> first;
+  model::FlatIndexMap first(graph.corridors.size());
   for (std::uint32_t i = 0; i < graph.corridors.size(); ++i) {
     WorkCorridor& c = graph.corridors[i];
     if (!c.alive) continue;
     const std::uint64_t key = (std::uint64_t(std::min(c.from, c.to)) << 32) | std::max(c.from, c.to);
-    auto [it, added] = first.try_emplace(key, i);
+    const auto [kept_index, added] = first.try_emplace(key, i);
     if (added) continue;
-    WorkCorridor& kept = graph.corridors[it->second];
+    WorkCorridor& kept = graph.corridors[kept_index];
     const bool same = kept.from == c.from;
     kept.attributes.forward |= same ? c.attributes.forward : c.attributes.backward;
     kept.attributes.backward |= same ? c.attributes.backward : c.attributes.forward;

@@ -2,13 +2,13 @@
 // A uniform hash grid of items (vertex ids, segment ids, node ids) for the near-neighbour
 // queries of the builder (shared vertices, snapping, consolidation): a query looks at the cells
 // within its radius, at most 3 x 3 when the cell is no smaller than the radius. Insertion is incremental
-// (chained lists, one map entry per occupied cell). Distinct cells may share a hash slot;
+// (chained lists, one map entry per occupied cell, in a flat hash map). Distinct cells may share a hash slot;
 // callers always check the true distance, so that only costs a candidate.
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
+#include "routegraph/model/flat_index_map.hpp"
 #include "routegraph/model/graph.hpp"
 
 namespace routegraph::importers::detail {
@@ -53,9 +53,9 @@ class SpatialGrid {
     const std::int64_t y0 = cell_of(p.y() - radius), y1 = cell_of(p.y() + radius);
     for (std::int64_t x = x0; x <= x1; ++x)
       for (std::int64_t y = y0; y <= y1; ++y) {
-        auto it = heads_.find(key(x, y));
-        if (it == heads_.end()) continue;
-        for (std::uint32_t link = it->second; link != kEnd; link = links_[link].next) visit(links_[link].item);
+        const std::uint32_t* head = heads_.find(key(x, y));
+        if (!head) continue;
+        for (std::uint32_t link = *head; link != kEnd; link = links_[link].next) visit(links_[link].item);
       }
   }
 
@@ -70,13 +70,13 @@ class SpatialGrid {
     return static_cast<std::uint64_t>(x) * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(y) + 0x632BE59BD9B4E019ull);
   }
   void insert_cell(std::int64_t x, std::int64_t y, std::uint32_t item) {
-    auto [it, added] = heads_.try_emplace(key(x, y), kEnd);
-    links_.push_back({item, it->second});
-    it->second = static_cast<std::uint32_t>(links_.size() - 1);
+    auto [head, added] = heads_.try_emplace(key(x, y), kEnd);
+    links_.push_back({item, head});
+    head = static_cast<std::uint32_t>(links_.size() - 1);
   }
 
   double cell_;
-  std::unordered_map<std::uint64_t, std::uint32_t> heads_;
+  model::FlatIndexMap heads_;
   std::vector<Link> links_;
 };
 
