@@ -6,6 +6,10 @@
 #include <string>
 #include <vector>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "commands/commands.hpp"
 #include "common.hpp"
 
@@ -19,10 +23,23 @@ int fail(int code, std::string message) {
   return code;
 }
 
+// A command is one process that makes and drops large arrays many times (a belief per corner,
+// the builder's staged graphs). glibc gives blocks above its mmap threshold back to the kernel
+// when they are freed, and the next one page-faults afresh: at 10^6 junctions that was a fifth
+// of `import osm`'s and of corner matching's time, and what made them grow faster than N log N.
+// Freed memory stays in the process instead (peak RSS 8-15 % higher there; docs/performance.md).
+void keep_freed_memory() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace routegraph::cli;
+  keep_freed_memory();
   CLI::App app{"Inspect, check, convert and edit route graphs (topological-metric maps of buildings).",
                "routegraph"};
   app.set_version_flag("--version", std::string("routegraph ") + ROUTEGRAPH_VERSION);
