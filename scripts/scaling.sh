@@ -24,11 +24,11 @@
 #   RUNS        runs per command and size (default 3; the table gives medians), or one number
 #               per size ("3 3 1": one run at the largest size)
 # Environment: SCALING_SIZES="0 1 2" picks size indices (0 = smallest); SCALING_ONLY=REGEX runs
-# only the commands whose name matches (grep -E); SCALING_LONG_DRIVE_SIZES (default "0 1"): the
-# sizes at which `localize` (`--engine routeloc`, and `crosscheck`, the default since
-# 2026-12-25) also runs a 100 m drive (the 30 m drive has no corner, so the
-# localizer never propagates; the 100 m one has about 6 corners and costs O(samples x live
-# hypotheses): minutes at 10^6 junctions); PYTHON (default /usr/bin/python3, Debian's, numpy).
+# only the commands whose name matches (grep -E); SCALING_LONG_DRIVE_SIZES (default "0 1 2"):
+# the sizes at which `localize` (`--engine routeloc`, and `crosscheck`, the default since
+# 2026-12-25) also runs a 100 m drive (the 30 m drive has no corner, so the localizer never
+# propagates; the 100 m one has 6 corners and costs O(samples x live hypotheses): about 8 and
+# 25 s at 10^6 junctions); PYTHON (default /usr/bin/python3, Debian's, numpy).
 # Output: OUT_DIR/raw.tsv (one line per run: command, size index, N, wall, cpu, rss KiB, load
 # average before the run) and the table on stdout (also OUT_DIR/table.md).
 set -euo pipefail
@@ -80,6 +80,16 @@ measure() {
   done
 }
 
+# The drives are simulated once, on the smallest grid, and localized on every size: the grids
+# share their 10 m lattice, so the same odometry is a drive on each of them, and only the graph
+# grows from one size to the next (a walk simulated per size turns at other times and counts
+# other corners, which moved the localize rows by more than the size did).
+drives=$out/drives
+mkdir -p "$drives"
+"$build/bench/grid_driver" "${grid_k[0]}" "$drives/grid.rgx" > /dev/null
+"$rg" simulate "$drives/grid.rgx" --random-walk 30 --seed 3 -o "$drives/drive.log" --truth "$drives/drive.truth.csv" > /dev/null
+"$rg" simulate "$drives/grid.rgx" --random-walk 100 --seed 3 -o "$drives/drive100.log" --truth "$drives/drive100.truth.csv" > /dev/null
+
 for s in "${sizes[@]}"; do
   d=$out/size$s
   mkdir -p "$d"
@@ -90,8 +100,6 @@ for s in "${sizes[@]}"; do
   "$build/bench/osm_read_driver" streets "$d/streets.osm" "${osm_nodes[$s]}"
   "$py" "$root/scripts/make-scaling-inputs.py" lines "${osm_nodes[$s]}" "$d/lines.geojson" > /dev/null
   "$py" "$root/scripts/make-scaling-inputs.py" map "${map_side[$s]}" "$d/map.yaml" > /dev/null
-  "$rg" simulate "$d/grid.rgx" --random-walk 30 --seed 3 -o "$d/drive.log" --truth "$d/drive.truth.csv" > /dev/null
-  "$rg" simulate "$d/grid.rgx" --random-walk 100 --seed 3 -o "$d/drive100.log" --truth "$d/drive100.truth.csv" > /dev/null
   n=$(junctions "$d/grid.rgx")
   last="n$((k - 1))_$((k - 1))"
 
@@ -108,12 +116,12 @@ for s in "${sizes[@]}"; do
   measure "simulate (100 m walk)" "$s" "$n" "$rg" simulate "$d/grid.rgx" --random-walk 100 --seed 3 \
     -o "$d/sim.log" --truth "$d/sim.truth.csv"
   # Corner matching (the rows before 2026-12-25, when it was the default), then the default.
-  measure "localize (30 m simulated drive)" "$s" "$n" "$rg" localize "$d/grid.rgx" "$d/drive.log" -o "$d/trace.csv" \
+  measure "localize (30 m simulated drive)" "$s" "$n" "$rg" localize "$d/grid.rgx" "$drives/drive.log" -o "$d/trace.csv" \
     --engine routeloc
-  if grep -qw "$s" <<< "${SCALING_LONG_DRIVE_SIZES:-0 1}"; then
-    measure "localize (100 m simulated drive)" "$s" "$n" "$rg" localize "$d/grid.rgx" "$d/drive100.log" \
+  if grep -qw "$s" <<< "${SCALING_LONG_DRIVE_SIZES:-0 1 2}"; then
+    measure "localize (100 m simulated drive)" "$s" "$n" "$rg" localize "$d/grid.rgx" "$drives/drive100.log" \
       -o "$d/trace100.csv" --engine routeloc
-    measure "localize (100 m simulated drive, crosscheck)" "$s" "$n" "$rg" localize "$d/grid.rgx" "$d/drive100.log" \
+    measure "localize (100 m simulated drive, crosscheck)" "$s" "$n" "$rg" localize "$d/grid.rgx" "$drives/drive100.log" \
       -o "$d/trace100c.csv" --engine crosscheck
   fi
 
