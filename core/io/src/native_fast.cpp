@@ -259,10 +259,12 @@ class FastReader {
       } else if (child.name == "nodes" && !seen_nodes) {
         seen_nodes = true;
         child.allow({});
+        graph.nodes.reserve(count_tags("<node "));
         for_each_child(child, [&](const Tag& node) { graph.nodes.push_back(read_node(node)); });
       } else if (child.name == "corridors" && !seen_corridors) {
         seen_corridors = true;
         child.allow({});
+        graph.corridors.reserve(count_tags("<corridor "));
         for_each_child(child, [&](const Tag& corridor) { graph.corridors.push_back(read_corridor(corridor)); });
       } else {
         give_up();
@@ -270,6 +272,16 @@ class FastReader {
     });
     if (declared && !graph.origin) give_up();  // the full reader names the error
     return graph;
+  }
+
+  // An upper bound of the elements to come ('<' cannot occur unescaped in attribute values; a
+  // comment may add a few), so that the vectors of a large graph are not grown by copying
+  // (growing them was a third of the native read at 10^5 nodes, in moves and fresh pages).
+  std::size_t count_tags(std::string_view opening) const {
+    std::size_t count = 0;
+    for (std::size_t at = text_.find(opening, pos_); at != std::string_view::npos; at = text_.find(opening, at + 1))
+      ++count;
+    return count;
   }
 
   model::GeoOrigin read_origin(const Tag& tag) {
