@@ -39,11 +39,18 @@ float largest_clearance_near(const FreeGrid& grid, const std::vector<float>& cle
   const double res = grid.resolution_m;
   const int c0 = int(std::floor((p.x() - radius) / res)), c1 = int(std::floor((p.x() + radius) / res));
   const int r0 = int(std::floor((p.y() - radius) / res)), r1 = int(std::floor((p.y() + radius) / res));
+  const double reach = radius + 0.5 * res;
+  const double reach2 = reach * reach;
   float best = 0.0f;
-  for (int r = r0; r <= r1; ++r)
-    for (int c = c0; c <= c1; ++c)
-      if (grid.is_free(c, r) && (Vec2((c + 0.5) * res, (r + 0.5) * res) - p).norm() <= radius + 0.5 * res)
+  for (int r = r0; r <= r1; ++r) {
+    const double dy = (r + 0.5) * res - p.y();
+    if (dy * dy > reach2) continue;
+    for (int c = c0; c <= c1; ++c) {
+      const double dx = (c + 0.5) * res - p.x();
+      if (dx * dx + dy * dy <= reach2 && grid.is_free(c, r))
         best = std::max(best, clearance[static_cast<std::size_t>(r) * grid.width + c]);
+    }
+  }
   return best;
 }
 
