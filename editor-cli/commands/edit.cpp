@@ -45,13 +45,14 @@ web::Backdrop backdrop(const EditOptions& options) {
 }
 
 int run_edit(const EditOptions& options, const Context&) {
+  web::load_server_module();  // a broken installation is said first, before any input is read
   web::ServerOptions server;
   server.listen = options.listen;
   server.port = options.port;
   server.backdrop = backdrop(options);  // usage errors and unreadable inputs before the server starts
   if (!options.trace.empty()) server.trace = web::read_trace(options.trace);
   web::EditSession session(options.graph);
-  web::serve(session, server, [&](const std::string& url) {
+  web::serve_from_module(session, server, [&](const std::string& url) {
     if (!options.no_browser) open_browser(url);
   });
   if (!options.no_browser) while (waitpid(-1, nullptr, WNOHANG) > 0) {}  // reap xdg-open

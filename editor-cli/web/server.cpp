@@ -280,3 +280,10 @@ void serve(EditSession& session, const ServerOptions& options, const std::functi
 }
 
 }  // namespace routegraph::cli::web
+
+// The module's one entry point, looked up by name (module.cpp).
+extern "C" __attribute__((visibility("default"))) void routegraph_web_serve(
+    routegraph::cli::web::EditSession& session, const routegraph::cli::web::ServerOptions& options,
+    const std::function<void(const std::string&)>& ready) {
+  routegraph::cli::web::serve(session, options, ready);
+}

@@ -20,7 +20,20 @@ struct ServerOptions {
 /// Binds, prints the one line "serving http://HOST:PORT/?token=TOKEN" on stdout, calls
 /// `ready(url)` (opens a browser unless --no-browser) and serves until POST /api/quit, SIGINT
 /// or SIGTERM. Throws Error if the address cannot be bound.
+///
+/// Defined in the module routegraph-web.so (server.cpp), not in the executable: cpp-httplib
+/// brings OpenSSL and Brotli, and loading them was half the start-up of every command
+/// (docs/performance.md). The executable calls it through serve_from_module().
 void serve(EditSession& session, const ServerOptions& options, const std::function<void(const std::string&)>& ready);
+
+/// Loads routegraph-web.so once: next to the executable (the build tree), else in
+/// ../LIBDIR/routegraph/ beside the installed executable. Throws Error naming what was tried
+/// if neither loads.
+void load_server_module();
+
+/// serve() from the module (load_server_module() first).
+void serve_from_module(EditSession& session, const ServerOptions& options,
+                       const std::function<void(const std::string&)>& ready);
 
 /// A fresh random token: 32 hex digits from std::random_device.
 std::string random_token();
