@@ -25,7 +25,11 @@ using model::wrap_deg;
 // array of kNone that is restored on finish().
 class RouteLocalizer::Collector {
  public:
-  explicit Collector(std::vector<std::uint32_t>& slot) : slot_(slot) {}
+  // storage: a dropped belief's array, reused (its contents are discarded).
+  Collector(std::vector<std::uint32_t>& slot, std::vector<RouteLocalizer::Hypothesis>&& storage)
+      : slot_(slot), items_(std::move(storage)) {
+    items_.clear();
+  }
   void offer(JunctionIndex j, double weight, double entry, bool entry_known) {
     if (!(weight > 0.0)) return;
     best_ = std::max(best_, weight);
@@ -131,6 +135,7 @@ void RouteLocalizer::commit_confirmed_corners() {
     const bool has_previous = i >= 2;
     const Step previous_corner{corners[i - 1].angle_deg, has_previous ? corners[i - 2].length_m : 0.0};
     Belief next = step(last_, has_previous ? &previous_ : nullptr, corner, has_previous ? &previous_corner : nullptr);
+    spare_ = std::move(previous_.active);
     previous_ = std::move(last_);
     last_ = std::move(next);
     ++belief_version_;
@@ -140,7 +145,8 @@ void RouteLocalizer::commit_confirmed_corners() {
 
 RouteLocalizer::Belief RouteLocalizer::step(const Belief& last, const Belief* previous, const Step& corner,
                                             const Step* previous_corner) const {
-  Collector collector(scratch_);
+  Collector collector(scratch_, std::move(spare_));
+  spare_.clear();
   propagate(last, corner, 0.0, collector, options_.phantom_factor, 0.0);
   // One junction seen as two corners (a wide, rounded turn): the two corners together,
   // applied to the belief before the first of them.
@@ -284,7 +290,9 @@ const RouteLocalizer::Belief& RouteLocalizer::tentative() const {
   const Step corner{target_angle_, corners.back().length_m};
   const bool has_previous = corners.size() >= 2;
   const Step previous_corner{corners.back().angle_deg, has_previous ? corners[corners.size() - 2].length_m : 0.0};
-  tentative_ = step(last_, has_previous ? &previous_ : nullptr, corner, has_previous ? &previous_corner : nullptr);
+  Belief fresh = step(last_, has_previous ? &previous_ : nullptr, corner, has_previous ? &previous_corner : nullptr);
+  spare_ = std::move(tentative_.active);
+  tentative_ = std::move(fresh);
   ++belief_version_;
   tentative_corners_ = committed_;
   tentative_angle_ = target_angle_;

@@ -220,6 +220,9 @@ class RouteLocalizer {
   std::size_t committed_ = 0;  // confirmed corners taken into the belief
   Belief last_, previous_;     // beliefs after the last two of them
   mutable std::vector<std::uint32_t> scratch_;
+  // The array of the belief last dropped, for the next step to fill: beliefs of a large graph
+  // are tens of MB, and a fresh array per corner and per tentative step page-faults afresh.
+  mutable std::vector<Hypothesis> spare_;
   mutable Belief tentative_;
   mutable std::size_t tentative_corners_ = static_cast<std::size_t>(-1);
   mutable double tentative_angle_ = 0.0;
