@@ -28,7 +28,7 @@
 # the sizes at which `localize` (`--engine routeloc`, and `crosscheck`, the default since
 # 2026-12-25) also runs a 100 m drive (the 30 m drive has no corner, so the localizer never
 # propagates; the 100 m one has 6 corners and costs O(samples x live hypotheses): about 8 and
-# 25 s at 10^6 junctions); PYTHON (default /usr/bin/python3, Debian's, numpy).
+# 13 s at 10^6 junctions); PYTHON (default /usr/bin/python3, Debian's, numpy).
 # Output: OUT_DIR/raw.tsv (one line per run: command, size index, N, wall, cpu, rss KiB, load
 # average before the run) and the table on stdout (also OUT_DIR/table.md).
 set -euo pipefail

@@ -2,7 +2,7 @@
 # operations and layers are part of the routegraph executable; the HTTP server (server.cpp,
 # cpp-httplib from Debian's libcpp-httplib-dev, pkg-config cpp-httplib) and the page are the
 # module routegraph-web.so, loaded by module.cpp when `edit` runs: cpp-httplib links OpenSSL and
-# Brotli, and loading them cost every other command half its start-up (docs/performance.md).
+# Brotli, and loading them cost every other command a third of its start-up (docs/performance.md).
 # The module takes the session's code from the executable (ENABLE_EXPORTS) and links the same
 # libraries for anything the executable does not hold.
 find_package(PkgConfig REQUIRED)

@@ -1,6 +1,6 @@
 // Loads routegraph-web.so, the web editor's HTTP server (server.cpp), when `routegraph edit`
 // needs it, so that no other command loads cpp-httplib and the TLS and compression libraries
-// it links (5 of the 10.5 ms that every command spent starting, docs/performance.md).
+// it links (3.4 of the 10.5 ms that every command spent starting, docs/performance.md).
 #include <dlfcn.h>
 
 #include <filesystem>

@@ -22,7 +22,7 @@ struct ServerOptions {
 /// or SIGTERM. Throws Error if the address cannot be bound.
 ///
 /// Defined in the module routegraph-web.so (server.cpp), not in the executable: cpp-httplib
-/// brings OpenSSL and Brotli, and loading them was half the start-up of every command
+/// brings OpenSSL and Brotli, and loading them was a third of every command's start-up
 /// (docs/performance.md). The executable calls it through serve_from_module().
 void serve(EditSession& session, const ServerOptions& options, const std::function<void(const std::string&)>& ready);
 
