@@ -20,8 +20,9 @@ struct AssistCommandOptions {
   double announce = routing::AssistOptions{}.announce_m;
   double confident = localization::LocalizerOptions{}.confident;
   bool json = false, stream = false, skip_bad_lines = false;
-  // Corner matching: on the simulated campus detour the cross-checked estimate (which reports
-  // the shape filter's corridor where it is the more confident) announced 3 wrong turns for 1.
+  // As localize and check: where the engines agree the estimate is the corner engine's place
+  // (its junction), so the assistant announces the one wrong turn of the simulated campus
+  // detour (tests/cli/assist/okay-campus-detour*); unconfirmed places stay below `confident`.
   std::string engine = "crosscheck";
 };
 
